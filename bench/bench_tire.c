@@ -1,8 +1,9 @@
 // Tire benchmark: nanoseconds per evaluation of the MF 6.1 sample tire on one core,
 // scalar and batched, for pure slip (Fy only) and combined slip (Fx, Fy, Mz together).
 // Run: tools/bench bench_tire, or build-bench/bench/bench_tire [--trials N] [--only NAME]
-// [path/to/file.tir], NAME one of pure-scalar, pure-batch, comb-scalar, comb-batch, full-scalar
-// (ch_tire_eval: Fx Fy Mz Mx My, radii, mu and trail; no target).
+// [path/to/file.tir], NAME one of pure-scalar, pure-latency, pure-batch, comb-scalar, comb-batch,
+// full-scalar (ch_tire_eval: Fx Fy Mz Mx My, radii, mu and trail; no target). pure-latency is
+// pure-scalar with each call waiting for the previous one's result (no target).
 // Each figure is measured in N trials (default 31, each a few milliseconds long) and printed as the
 // best and the median: other processes on the machine only ever add time, so the best is the
 // machine's figure and the median says how loaded it was. Targets (2-core CI machine): pure 40 ns
@@ -37,6 +38,22 @@ static double pure_scalar(void) {
         for (int i = 0; i < N; i++) {
             ch_tire_input in = {fz[i], 0, al[i], ga[i], vx[i], 0, 0};
             acc += ch_tire_eval_fy_pure(&tire, &in);
+        }
+    sink = acc;
+    return (now() - t0) / (reps * (double)N) * 1e9;
+}
+
+// the same calls, each one's camber angle made to depend on the previous result (by a term
+// that rounds away): successive calls cannot overlap, so this is the latency of one call, the
+// figure for a model that needs each force before the next step
+static double pure_latency(void) {
+    double acc = 0, prev = 0, t0 = now();
+    int reps = 4;
+    for (int r = 0; r < reps; r++)
+        for (int i = 0; i < N; i++) {
+            ch_tire_input in = {fz[i], 0, al[i], ga[i] + prev * 1e-300, vx[i], 0, 0};
+            prev = ch_tire_eval_fy_pure(&tire, &in);
+            acc += prev;
         }
     sink = acc;
     return (now() - t0) / (reps * (double)N) * 1e9;
@@ -138,6 +155,7 @@ int main(int argc, char** argv) {
         double (*fn)(void);
         double target;
     } runs[] = {{"pure-scalar", "pure slip Fy      scalar ", pure_scalar, 40},
+                {"pure-latency", "pure slip Fy      latency", pure_latency, 0},
                 {"pure-batch", "pure slip Fy      batched", pure_batch, 10},
                 {"comb-scalar", "combined Fx Fy Mz scalar ", comb_scalar, 300},
                 {"comb-batch", "combined Fx Fy Mz batched", comb_batch, 100},

@@ -148,11 +148,13 @@ MF_INLINE void mf_radii(const mf_consts* c, const mf_result* r, double vx, ch_ti
 
 // The scalar kernel is cloned like the batch loops: in the x86-64-v3 clone the fused
 // multiply-adds of the elementary functions are single instructions; the baseline clone calls
-// libm's fma, which gives the same bits.
+// libm's fma, which gives the same bits. The clones start on a 64-byte boundary: at GCC's
+// default 16 bytes the pure-Fy figure moved between 63 and 93 ns with unrelated code elsewhere
+// in the library (the instruction fetch of a ~2 kB straight-line body depends on it).
 #if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(__clang__)
 #define CH_CLONES                                                                                  \
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"),                   \
-                   optimize("schedule-insns")))
+                   optimize("schedule-insns", "align-functions=64")))
 #else
 #define CH_CLONES
 #endif
