@@ -613,8 +613,8 @@ static void sweep_write_rows(FILE* f, const sweep_plan* p, const ch_tire_sweep_r
         for (int i = 0; i < r->count; i++) {
             long k = (long)j * r->count + i;
             fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r->fz[j],
-                    alpha ? other : r->x[k], alpha ? r->x[k] : other, gamma, vx, r->fx[k], r->fy[k],
-                    r->mz[k], r->mx[k], r->my[k]);
+                    alpha ? other : r->x[k], alpha ? r->x[k] : other, gamma, vx, r->fx[k] + 0.0,
+                    r->fy[k] + 0.0, r->mz[k] + 0.0, r->mx[k] + 0.0, r->my[k] + 0.0); // no -0
         }
 }
 

@@ -6,6 +6,7 @@
 #include <string.h>
 
 char* ch_format_double(double value, char* buf, size_t size) {
+    value += 0.0; // -0 (a zero moment of a side that has none) is written 0
     int digits = 1;
     for (; digits <= 17; digits++) {
         snprintf(buf, size, "%.*g", digits, value);

@@ -141,7 +141,8 @@ ch_status ch_tire_eval_csv(const ch_tire* t, FILE* in, const char* in_name, FILE
         ch_tire_eval(t, &q, &o);
         for (int c = 0; c < ncol; c++)
             fprintf(out, "%s%.10g", c ? "," : "", v[map[c]]);
-        fprintf(out, ",%.10g,%.10g,%.10g,%.10g,%.10g\n", o.fx, o.fy, o.mz, o.mx, o.my);
+        fprintf(out, ",%.10g,%.10g,%.10g,%.10g,%.10g\n", o.fx + 0.0, o.fy + 0.0, o.mz + 0.0,
+                o.mx + 0.0, o.my + 0.0); // + 0.0: a zero moment is written 0, not -0
         if (ferror(out))
             return ch_error_set(err, CH_E_IO, in_name, line, NULL, "write error");
     }
@@ -252,8 +253,9 @@ ch_status ch_tire_sweep_write_csv(const ch_tire_sweep_result* r, ch_tire_sweep_v
     for (int j = 0; j < r->n_fz; j++)
         for (int i = 0; i < r->count; i++) {
             long k = (long)j * r->count + i;
-            fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r->fz[j], r->x[k], r->fx[k],
-                    r->fy[k], r->mz[k], r->mx[k], r->my[k]);
+            fprintf(out, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", r->fz[j], r->x[k],
+                    r->fx[k] + 0.0, r->fy[k] + 0.0, r->mz[k] + 0.0, r->mx[k] + 0.0,
+                    r->my[k] + 0.0); // no -0
         }
     if (fflush(out) != 0 || ferror(out))
         return ch_error_set(err, CH_E_IO, NULL, 0, NULL, "write error");
