@@ -47,7 +47,9 @@ void ch_vehicle_name_axles(ch_vehicle* v);
 /// quantities. Messages point at the key's line through the marks.
 ch_status ch_vehicle_validate(ch_vehicle* v, ch_error* err);
 ch_status ch_vehicle_derive(ch_vehicle* v, ch_error* err);
-/// Checks that need the static loads: each tire's cornering stiffness at its load is positive.
+/// Checks that need the static loads: a sprung mass, a positive load on every axle and no
+/// negative hitch load in both states; each tire's cornering stiffness at its load is positive.
+ch_status ch_vehicle_check_loads(const ch_vehicle* v, ch_error* err);
 ch_status ch_vehicle_check_tires(const ch_vehicle* v, ch_error* err);
 
 /// Report a problem at a key: file and line come from the marks.

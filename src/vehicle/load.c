@@ -256,6 +256,8 @@ ch_status ch_vehicle_load_string(const char* yaml, size_t len, const char* file_
     if (s == CH_OK)
         s = ch_vehicle_derive(v, err);
     if (s == CH_OK)
+        s = ch_vehicle_check_loads(v, err);
+    if (s == CH_OK)
         s = ch_vehicle_check_tires(v, err);
     if (s != CH_OK) {
         ch_free(v);
@@ -293,6 +295,8 @@ ch_status ch_vehicle_update(ch_vehicle* v, ch_error* err) {
     ch_status s = ch_vehicle_validate(v, err);
     if (s == CH_OK)
         s = ch_vehicle_derive(v, err);
+    if (s == CH_OK)
+        s = ch_vehicle_check_loads(v, err);
     if (s == CH_OK)
         s = ch_vehicle_check_tires(v, err);
     return s;

@@ -103,6 +103,12 @@ static ch_status check_axles(ch_vehicle* v, int u, ch_error* err) {
             snprintf(key, sizeof key, "%s.tire.%s", ak, ax->tire.tir_file[0] ? "tir" : "coefficients");
             return ch_vehicle_fail(v, err, key, "%s", terr.msg);
         }
+        if (!(ax->track > 0) && !v->motorcycle.present) {
+            snprintf(key, sizeof key, "%s.track", ak);
+            return ch_vehicle_fail(v, err, key,
+                                   "a track of 0 is a single-track vehicle: give the motorcycle section, or "
+                                   "the distance between the wheels");
+        }
         if (ax->twin && v->motorcycle.present) {
             snprintf(key, sizeof key, "%s.twin", ak);
             return ch_vehicle_fail(v, err, key, "a motorcycle cannot have twin tires");
@@ -477,6 +483,93 @@ ch_status ch_vehicle_validate(ch_vehicle* v, ch_error* err) {
     if (s == CH_OK)
         resolve_environment(v);
     return s;
+}
+
+// After the static loads are known (G&M 20.3): the body must be heavier than the unsprung
+// masses it includes, and in both states every axle must carry a positive load and every
+// towed unit must press on its hitch (or carry nothing there): otherwise a centre of mass or a
+// hitch lies outside the axles and no analysis of the book applies. Towed units are checked
+// first, so that a bad trailer is named rather than the unit it pulls on.
+static const char* state_name(int laden) {
+    return laden ? "laden" : "unladen";
+}
+
+// what the unit's own weight alone (no load from a unit behind) puts on each axle, by the same
+// moments as the derivation; 1 when every axle load is positive
+static int own_loads_positive(const ch_unit* unit, const ch_mass_state* st, int towed) {
+    int n = unit->n_axles;
+    double x0 = unit->axles[0].position, xr = 0;
+    if (!towed || (unit->hitch.kind == CH_HITCH_DRAWBAR && n >= 2)) {
+        for (int i = 1; i < n; i++)
+            xr += unit->axles[i].position / (n - 1);
+        double rear = st->mass * (st->a - x0) / (xr - x0);
+        return rear > 0 && st->mass - rear > 0;
+    }
+    for (int i = 0; i < n; i++)
+        xr += unit->axles[i].position / n;
+    return st->a > 0 && st->a < xr;
+}
+
+ch_status ch_vehicle_check_loads(const ch_vehicle* v, ch_error* err) {
+    for (int u = v->n_units - 1; u >= 0; u--) {
+        const ch_unit* unit = &v->units[u];
+        char pre[32], key[CH_KEY_LEN], limits[96];
+        unit_prefix(u, pre, sizeof pre);
+        double unsprung = 0;
+        for (int i = 0; i < unit->n_axles; i++)
+            if (!isnan(unit->axles[i].unsprung_mass)) // optional: the analyses that need it say so
+                unsprung += unit->axles[i].unsprung_mass;
+        if (!(unit->body.mass > unsprung)) {
+            snprintf(key, sizeof key, "%sbody.mass", pre);
+            return ch_vehicle_fail(v, err, key,
+                                   "%.6g kg does not exceed the unsprung masses it includes (%.6g kg on "
+                                   "the axles)",
+                                   unit->body.mass, unsprung);
+        }
+        double xl = unit->axles[unit->n_axles - 1].position;
+        if (u == 0)
+            snprintf(limits, sizeof limits, "between the axles (0 and %.4g m)", xl);
+        else
+            snprintf(limits, sizeof limits, "between the hitch and the axles (0 and %.4g m)", xl);
+        const ch_mass_state body_alone = {.mass = unit->body.mass, .a = unit->body.a};
+        for (int laden = 0; laden <= 1; laden++) {
+            const ch_mass_state* st = laden ? &v->derived.units[u].laden : &v->derived.units[u].unladen;
+            int bad_axle = -1;
+            for (int i = 0; i < unit->n_axles && bad_axle < 0; i++)
+                if (!(st->axle_load[i] > 0))
+                    bad_axle = i;
+            int lifts = u > 0 && st->hitch_load < 0;
+            if (bad_axle < 0 && !lifts)
+                continue;
+            if (u + 1 < v->n_units && own_loads_positive(unit, st, u > 0)) {
+                // the unit behind pulls this one off an axle through its hitch
+                snprintf(key, sizeof key, "trailers[%d].hitch.position", u);
+                return ch_vehicle_fail(v, err, key,
+                                       "the %s load of %s on this hitch puts %.6g N on axle '%s': every "
+                                       "axle must carry a positive static load",
+                                       state_name(laden), v->units[u + 1].name,
+                                       st->axle_load[bad_axle < 0 ? 0 : bad_axle],
+                                       unit->axles[bad_axle < 0 ? 0 : bad_axle].name);
+            }
+            if (laden && unit->n_payload > 0)
+                snprintf(key, sizeof key, "%spayload", pre);
+            else if (unit->n_occupants > 0 && own_loads_positive(unit, &body_alone, u > 0))
+                snprintf(key, sizeof key, "%soccupants", pre);
+            else
+                snprintf(key, sizeof key, "%sbody.a", pre);
+            if (bad_axle >= 0)
+                return ch_vehicle_fail(v, err, key,
+                                       "the %s centre of mass at %.4g m puts %.6g N on axle '%s': it must "
+                                       "lie %s",
+                                       state_name(laden), st->a, st->axle_load[bad_axle],
+                                       unit->axles[bad_axle].name, limits);
+            return ch_vehicle_fail(v, err, key,
+                                   "the %s centre of mass at %.4g m lifts the hitch by %.6g N: it must lie "
+                                   "%s",
+                                   state_name(laden), st->a, -st->hitch_load, limits);
+        }
+    }
+    return CH_OK;
 }
 
 // After the static loads are known: every tire must resist slip the right way round at its

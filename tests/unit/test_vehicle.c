@@ -182,6 +182,35 @@ Test(vehicle, failure_leaves_nothing_and_reports_key_and_line) {
                      "x.yaml:3: body.b: a + b = 4 m differs from the wheelbase 2.5 m");
 }
 
+// a towed unit that would lift its hitch, or a hitch that lifts the tractor's axle, is refused
+// at the key that moved it (G&M 20.3: every static load positive)
+static void expect_refused(const char* vehicle, const char* set, const char* key, const char* words) {
+    ch_vehicle* v = NULL;
+    ch_error err;
+    ch_status s = ch_vehicle_load(vehicle, &set, 1, &v, &err);
+    cr_expect_eq(s, CH_E_INVALID_INPUT, "%s with %s: loaded", vehicle, set);
+    cr_expect_null(v);
+    cr_expect_str_eq(err.key, key, "%s with %s: %s", vehicle, set, err.msg);
+    cr_expect(strstr(err.msg, words) != NULL, "%s with %s: %s", vehicle, set, err.msg);
+    ch_vehicle_free(v);
+}
+
+Test(vehicle, static_loads_must_be_positive_on_every_axle_and_hitch) {
+    expect_refused("saloon-caravan", "trailers[0].body.a=10", "trailers[0].body.a", "lifts the hitch");
+    expect_refused("truck", "trailers[0].hitch.position=-5", "trailers[0].hitch.position",
+                   "on this hitch puts");
+    expect_refused("small-car-a", "wheelbase=0.5", "body.a", "between the axles (0 and 0.5 m)");
+    expect_refused("small-car-a", "body.mass=100", "body.mass", "unsprung masses");
+    expect_refused("truck", "axles[0].track=0", "axles[0].track", "single-track");
+    // a heavy nose on the caravan's hitch is fine (positive hitch load)
+    const char* nose = "trailers[0].body.a=0.2";
+    ch_vehicle* v = NULL;
+    ch_error err;
+    CH_ASSERT_OK(ch_vehicle_load("saloon-caravan", &nose, 1, &v, &err), &err);
+    cr_expect_gt(v->derived.units[1].unladen.hitch_load, 0);
+    ch_vehicle_free(v);
+}
+
 Test(vehicle, allocation_failures_are_reported_without_leaks) {
     // fail the n-th allocation of a load, for every n a load makes
     long total = 0;

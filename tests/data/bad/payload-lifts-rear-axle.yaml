@@ -1,0 +1,26 @@
+# expect: FILE:26: payload: the laden centre of mass at -0.6568 m puts -9165.45 N on axle 'rear': it must lie between the axles (0 and 2.6 m)
+name: minimal
+wheelbase: 2.6 m
+body:
+  mass: 1200 kg
+  a: 1.1 m
+  height: 0.55 m
+  Jz: 1800 kg m^2
+axles:
+  - track: 1.45 m
+    tire:
+      rolling_radius: 300 mm
+      f0: 0.012
+      model: mf52
+      coefficients: {FNOMIN: 4000, UNLOADED_RADIUS: 0.31, PCX1: 1.6, PDX1: 1.0, PKX1: 20, PCY1: 1.3, PDY1: 0.9, PKY1: -15, PKY2: 1.7}
+  - track: 1.45 m
+    tire:
+      rolling_radius: 300 mm
+      f0: 0.012
+      model: mf52
+      coefficients: {FNOMIN: 4000, UNLOADED_RADIUS: 0.31, PCX1: 1.6, PDX1: 1.0, PKX1: 20, PCY1: 1.3, PDY1: 0.9, PKY1: -15, PKY2: 1.7}
+aero:
+  frontal_area: 2.1 m^2
+  cx: 0.32
+payload:
+  - {mass: 2500 kg, x: -1.5 m, height: 0.5 m}
