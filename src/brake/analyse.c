@@ -88,6 +88,19 @@ static ch_status one_state(const ch_vehicle* v, const ch_brake_opts* o, int lade
     double d_lock = locked_decel(m, o->mu, sr->locked_ratio_front, sr->locked_ratio_rear);
     sr->locked_ratio = d_lock / d_abs;
     double t1 = v->brakes.response_time, t2 = v->brakes.buildup_time;
+    // a nearly unloaded axle can lock before the brakes decelerate the vehicle at all (the
+    // load transfer unloads it further): no stop to compute, and the reason is the vehicle's
+    if (!(d_inst > 0) || !(d_lock > 0)) {
+        ch_brake_lock_point lp;
+        ch_brake_lock(m, NULL, o->mu, &lp);
+        return ch_error_set(err, CH_E_NO_SOLUTION, NULL, 0, NULL,
+                            "%s: the %s axle locks before the brakes decelerate the vehicle "
+                            "(static loads %.0f N front, %.0f N rear, friction %.3g): check the "
+                            "centre of mass and the brake shares",
+                            laden ? "laden" : "unladen",
+                            lp.first == CH_BRAKE_FIRST_FRONT ? "front" : "rear", m->axle_static[0],
+                            m->axle_static[1], o->mu);
+    }
     if ((s = ch_brake_stop_compute(o->speed, d_inst, t1, t2, &sr->stop, err)) != CH_OK ||
         (s = ch_brake_stop_compute(o->speed, d_abs, t1, t2, &sr->stop_anti_lock, err)) != CH_OK ||
         (s = ch_brake_stop_compute(o->speed, d_lock, t1, t2, &sr->stop_locked, err)) != CH_OK)

@@ -494,25 +494,44 @@ static const char* state_name(int laden) {
     return laden ? "laden" : "unladen";
 }
 
-// what the unit's own weight alone (no load from a unit behind) puts on each axle, by the same
-// moments as the derivation; 1 when every axle load is positive
-static int own_loads_positive(const ch_unit* unit, const ch_mass_state* st, int towed) {
+// what the unit's own weight alone (nothing from a unit behind) puts on each axle and on its
+// hitch, by the moments of the derivation (G&M 20.3)
+static void own_loads(const ch_unit* unit, double mass, double a, double g, int towed,
+                      double* axle, double* hitch) {
     int n = unit->n_axles;
-    double x0 = unit->axles[0].position, xr = 0;
+    double W = mass * g, x0 = unit->axles[0].position, xr = 0;
+    *hitch = 0;
     if (!towed || (unit->hitch.kind == CH_HITCH_DRAWBAR && n >= 2)) {
         for (int i = 1; i < n; i++)
             xr += unit->axles[i].position / (n - 1);
-        double rear = st->mass * (st->a - x0) / (xr - x0);
-        return rear > 0 && st->mass - rear > 0;
+        double rear = W * (a - x0) / (xr - x0);
+        axle[0] = W - rear;
+        for (int i = 1; i < n; i++)
+            axle[i] = rear / (n - 1);
+        return;
     }
     for (int i = 0; i < n; i++)
         xr += unit->axles[i].position / n;
-    return st->a > 0 && st->a < xr;
+    double group = W * a / xr;
+    for (int i = 0; i < n; i++)
+        axle[i] = group / n;
+    *hitch = W - group;
+}
+
+// the first axle without a positive load, or -1; hitch: 1 when the hitch load is negative
+static int first_unloaded(const ch_unit* unit, const double* axle, double hitch, int towed, int* lifts) {
+    *lifts = towed && hitch < 0;
+    for (int i = 0; i < unit->n_axles; i++)
+        if (!(axle[i] > 0))
+            return i;
+    return -1;
 }
 
 ch_status ch_vehicle_check_loads(const ch_vehicle* v, ch_error* err) {
+    double g = v->environment.gravity;
     for (int u = v->n_units - 1; u >= 0; u--) {
         const ch_unit* unit = &v->units[u];
+        int towed = u > 0;
         char pre[32], key[CH_KEY_LEN], limits[96];
         unit_prefix(u, pre, sizeof pre);
         double unsprung = 0;
@@ -526,47 +545,53 @@ ch_status ch_vehicle_check_loads(const ch_vehicle* v, ch_error* err) {
                                    "the axles)",
                                    unit->body.mass, unsprung);
         }
-        double xl = unit->axles[unit->n_axles - 1].position;
-        if (u == 0)
-            snprintf(limits, sizeof limits, "between the axles (0 and %.4g m)", xl);
-        else
-            snprintf(limits, sizeof limits, "between the hitch and the axles (0 and %.4g m)", xl);
-        const ch_mass_state body_alone = {.mass = unit->body.mass, .a = unit->body.a};
+        // the support the weight must lie ahead of: the rear axle (group) of a unit on its
+        // axles, the axle group of a unit on its hitch
+        int on_axles = !towed || (unit->hitch.kind == CH_HITCH_DRAWBAR && unit->n_axles >= 2);
+        double x_back = 0;
+        for (int i = on_axles; i < unit->n_axles; i++)
+            x_back += unit->axles[i].position / (unit->n_axles - on_axles);
+        snprintf(limits, sizeof limits, "between %.4g and %.4g m behind the %s",
+                 on_axles ? unit->axles[0].position : 0.0, x_back, towed ? "hitch" : "front axle");
+        double axle[CH_MAX_AXLES], hitch;
+        int lifts;
+        own_loads(unit, unit->body.mass, unit->body.a, g, towed, axle, &hitch);
+        int body_alone_ok = first_unloaded(unit, axle, hitch, towed, &lifts) < 0 && !lifts;
         for (int laden = 0; laden <= 1; laden++) {
             const ch_mass_state* st = laden ? &v->derived.units[u].laden : &v->derived.units[u].unladen;
-            int bad_axle = -1;
-            for (int i = 0; i < unit->n_axles && bad_axle < 0; i++)
-                if (!(st->axle_load[i] > 0))
-                    bad_axle = i;
-            int lifts = u > 0 && st->hitch_load < 0;
-            if (bad_axle < 0 && !lifts)
-                continue;
-            if (u + 1 < v->n_units && own_loads_positive(unit, st, u > 0)) {
-                // the unit behind pulls this one off an axle through its hitch
+            // the unit on its own (a tractor or car without its trailer, a trailer on its own
+            // hitch): the key that moved its centre of mass
+            own_loads(unit, st->mass, st->a, g, towed, axle, &hitch);
+            int bad = first_unloaded(unit, axle, hitch, towed, &lifts);
+            if (bad >= 0 || lifts) {
+                if (laden && unit->n_payload > 0)
+                    snprintf(key, sizeof key, "%spayload", pre);
+                else if (unit->n_occupants > 0 && body_alone_ok)
+                    snprintf(key, sizeof key, "%soccupants", pre);
+                else
+                    snprintf(key, sizeof key, "%sbody.a", pre);
+                if (bad >= 0)
+                    return ch_vehicle_fail(v, err, key,
+                                           "the %s centre of mass at %.4g m puts %.6g N on axle '%s'%s: "
+                                           "it must lie %s",
+                                           state_name(laden), st->a, axle[bad], unit->axles[bad].name,
+                                           u + 1 < v->n_units ? " without what it tows" : "", limits);
+                return ch_vehicle_fail(v, err, key,
+                                       "the %s centre of mass at %.4g m lifts the hitch by %.6g N: it must "
+                                       "lie %s",
+                                       state_name(laden), st->a, -hitch, limits);
+            }
+            // with the load of the unit behind on its hitch
+            for (int i = 0; i < unit->n_axles; i++) {
+                if (st->axle_load[i] > 0)
+                    continue;
                 snprintf(key, sizeof key, "trailers[%d].hitch.position", u);
                 return ch_vehicle_fail(v, err, key,
                                        "the %s load of %s on this hitch puts %.6g N on axle '%s': every "
                                        "axle must carry a positive static load",
-                                       state_name(laden), v->units[u + 1].name,
-                                       st->axle_load[bad_axle < 0 ? 0 : bad_axle],
-                                       unit->axles[bad_axle < 0 ? 0 : bad_axle].name);
+                                       state_name(laden), v->units[u + 1].name, st->axle_load[i],
+                                       unit->axles[i].name);
             }
-            if (laden && unit->n_payload > 0)
-                snprintf(key, sizeof key, "%spayload", pre);
-            else if (unit->n_occupants > 0 && own_loads_positive(unit, &body_alone, u > 0))
-                snprintf(key, sizeof key, "%soccupants", pre);
-            else
-                snprintf(key, sizeof key, "%sbody.a", pre);
-            if (bad_axle >= 0)
-                return ch_vehicle_fail(v, err, key,
-                                       "the %s centre of mass at %.4g m puts %.6g N on axle '%s': it must "
-                                       "lie %s",
-                                       state_name(laden), st->a, st->axle_load[bad_axle],
-                                       unit->axles[bad_axle].name, limits);
-            return ch_vehicle_fail(v, err, key,
-                                   "the %s centre of mass at %.4g m lifts the hitch by %.6g N: it must lie "
-                                   "%s",
-                                   state_name(laden), st->a, -st->hitch_load, limits);
         }
     }
     return CH_OK;

@@ -199,8 +199,10 @@ Test(vehicle, static_loads_must_be_positive_on_every_axle_and_hitch) {
     expect_refused("saloon-caravan", "trailers[0].body.a=10", "trailers[0].body.a", "lifts the hitch");
     expect_refused("truck", "trailers[0].hitch.position=-5", "trailers[0].hitch.position",
                    "on this hitch puts");
-    expect_refused("small-car-a", "wheelbase=0.5", "body.a", "between the axles (0 and 0.5 m)");
+    expect_refused("small-car-a", "wheelbase=0.5", "body.a", "between 0 and 0.5 m behind the front axle");
     expect_refused("small-car-a", "body.mass=100", "body.mass", "unsprung masses");
+    // the caravan's nose load would hold the car's rear axle down; the car alone could not stand
+    expect_refused("saloon-caravan", "occupants[0].x=-20", "occupants", "without what it tows");
     expect_refused("truck", "axles[0].track=0", "axles[0].track", "single-track");
     // a heavy nose on the caravan's hitch is fine (positive hitch load)
     const char* nose = "trailers[0].body.a=0.2";

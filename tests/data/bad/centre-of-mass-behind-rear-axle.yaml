@@ -1,4 +1,4 @@
-# expect: FILE:6: body.a: the unladen centre of mass at 2.9 m puts -1357.84 N on axle 'front': it must lie between the axles (0 and 2.6 m)
+# expect: FILE:6: body.a: the unladen centre of mass at 2.9 m puts -1357.84 N on axle 'front': it must lie between 0 and 2.6 m behind the front axle
 name: minimal
 wheelbase: 2.6 m
 body:

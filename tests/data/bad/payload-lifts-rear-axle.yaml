@@ -1,4 +1,4 @@
-# expect: FILE:26: payload: the laden centre of mass at -0.6568 m puts -9165.45 N on axle 'rear': it must lie between the axles (0 and 2.6 m)
+# expect: FILE:26: payload: the laden centre of mass at -0.6568 m puts -9165.45 N on axle 'rear': it must lie between 0 and 2.6 m behind the front axle
 name: minimal
 wheelbase: 2.6 m
 body:
