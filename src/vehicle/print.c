@@ -248,10 +248,21 @@ static void text_leaf(void* user, const char* key, const ch_walk_leaf* leaf) {
     }
 }
 
+// a moment of inertia, or "not given" when the file leaves it out (NAN)
+static const char* inertia_text(double J, char* buf, size_t size) {
+    if (isnan(J))
+        snprintf(buf, size, "not given");
+    else
+        snprintf(buf, size, "%.1f", J);
+    return buf;
+}
+
 static void text_mass(FILE* out, const char* label, const ch_mass_state* s, const ch_unit* u) {
     fprintf(out, "  %s: mass %.1f kg, a %.3f m, b %.3f m, hG %.3f m\n", label, s->mass, s->a, s->b, s->height);
-    fprintf(out, "    inertia about the centre of mass: Jx %.1f, Jy %.1f, Jz %.1f, Jxz %.1f kg m^2\n", s->Jx,
-            s->Jy, s->Jz, s->Jxz);
+    char jx[24], jy[24], jz[24], jxz[24];
+    fprintf(out, "    inertia about the centre of mass: Jx %s, Jy %s, Jz %s, Jxz %s kg m^2\n",
+            inertia_text(s->Jx, jx, sizeof jx), inertia_text(s->Jy, jy, sizeof jy),
+            inertia_text(s->Jz, jz, sizeof jz), inertia_text(s->Jxz, jxz, sizeof jxz));
     fprintf(out, "    sprung mass %.1f kg (a %.3f m, hG %.3f m), unsprung %.1f kg, occupants %.1f kg, payload %.1f kg\n",
             s->sprung_mass, s->sprung_a, s->sprung_height, s->unsprung_mass, s->occupant_mass, s->payload_mass);
     // shares of the unit's total axle load, which includes what a towed unit puts on its hitch
