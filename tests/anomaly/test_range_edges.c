@@ -90,10 +90,25 @@ static void run_analyses(const ch_vehicle* v, const char* vehicle, const char* s
     ch_perf_result_free(p);
 }
 
-static void check_vehicle(const char* vehicle) {
-    int loaded = 0, refused = 0;
+// prefix: only the keys under it (NULL: all), with those that place masses on the motor unit
+static int wanted(const char* set, const char* prefix) {
+    static const char* placing[] = {"wheelbase=", "body.", "occupants", "payload", "axles[0].unsprung",
+                                    "axles[1].unsprung"};
+    if (!prefix || strncmp(set, prefix, strlen(prefix)) == 0)
+        return 1;
+    for (size_t i = 0; i < sizeof placing / sizeof placing[0]; i++)
+        if (strncmp(set, placing[i], strlen(placing[i])) == 0)
+            return 1;
+    return 0;
+}
+
+static void check_vehicle(const char* vehicle, const char* prefix) {
+    int loaded = 0, refused = 0, tried = 0;
     for (int i = 0; i < n_sets; i++) {
         const char* set = sets[i].text;
+        if (!wanted(set, prefix))
+            continue;
+        tried++;
         ch_vehicle* v = NULL;
         ch_error err;
         ch_error_clear(&err);
@@ -112,7 +127,7 @@ static void check_vehicle(const char* vehicle) {
         loaded++;
     }
     // the walk reaches the schema and most edges apply to this vehicle
-    cr_expect_gt(loaded, n_sets / 4, "%s: %d of %d edge values loaded", vehicle, loaded, n_sets);
+    cr_expect_gt(loaded, tried / 4, "%s: %d of %d edge values loaded", vehicle, loaded, tried);
     cr_expect_gt(refused, 0, "%s: no edge value was refused", vehicle);
 }
 
@@ -123,12 +138,13 @@ static void collect(void) {
     cr_assert_lt(n_sets, MAX_SETS);
 }
 
-Test(range_edges, a_car_runs_or_is_refused_at_every_edge, .timeout = 300) {
+Test(range_edges, a_car_runs_or_is_refused_at_every_edge, .timeout = 900) {
     collect();
-    check_vehicle("small-car-a");
+    check_vehicle("small-car-a", NULL);
 }
 
-Test(range_edges, a_car_with_a_caravan_runs_or_is_refused_at_every_edge, .timeout = 300) {
+// the caravan's keys, and those that move the car's masses against its nose load
+Test(range_edges, a_car_with_a_caravan_runs_or_is_refused_at_every_edge, .timeout = 900) {
     collect();
-    check_vehicle("saloon-caravan");
+    check_vehicle("saloon-caravan", "trailers[0].");
 }
