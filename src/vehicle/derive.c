@@ -83,15 +83,47 @@ static void mass_state(const ch_unit* u, int laden, ch_mass_state* st) {
            &st->sprung_Jz, &st->sprung_Jxz);
 }
 
+int ch_unit_rests_on_axles(const ch_unit* unit, int towed) {
+    return !towed || (unit->hitch.kind == CH_HITCH_DRAWBAR && unit->n_axles >= 2);
+}
+
+double ch_unit_support_position(const ch_unit* unit, int towed) {
+    int first = ch_unit_rests_on_axles(unit, towed); // the rear group, or every axle
+    double x = 0;
+    for (int i = first; i < unit->n_axles; i++)
+        x += unit->axles[i].position;
+    return x / (unit->n_axles - first);
+}
+
 // static axle loads of one unit (G&M 20.3): the first axle and the others as one group
-// sharing its load equally (a load-equalising tandem or tridem), plus the loads that the
-// units behind put on its hitch. A towed unit rests on its hitch and on its axle group,
+// sharing its load equally (a load-equalising tandem or tridem), plus the load H that the unit
+// behind puts on its hitch at xh. A towed unit rests on its hitch and on its axle group,
 // except a drawbar trailer with two or more axles, which rests on its axles alone.
+void ch_unit_static_loads(const ch_unit* unit, int towed, double W, double a, double H, double xh,
+                          double* axle_load, double* hitch_load) {
+    int n = unit->n_axles;
+    for (int i = 0; i < CH_MAX_AXLES; i++)
+        axle_load[i] = 0;
+    double x_support = ch_unit_support_position(unit, towed);
+    if (ch_unit_rests_on_axles(unit, towed)) {
+        // front axle and rear group; moments about the front axle
+        double x_front = unit->axles[0].position;
+        double rear = (W * (a - x_front) + H * (xh - x_front)) / (x_support - x_front);
+        axle_load[0] = W + H - rear;
+        for (int i = 1; i < n; i++)
+            axle_load[i] = rear / (n - 1);
+        *hitch_load = 0;
+    } else {
+        // hitch (the reference point, x = 0) and the axle group; moments about the hitch
+        double group = (W * a + H * xh) / x_support;
+        for (int i = 0; i < n; i++)
+            axle_load[i] = group / n;
+        *hitch_load = W + H - group;
+    }
+}
+
 static void axle_loads(ch_vehicle* v, int u, int laden) {
-    const ch_unit* unit = &v->units[u];
     ch_mass_state* st = laden ? &v->derived.units[u].laden : &v->derived.units[u].unladen;
-    double g = v->environment.gravity;
-    double W = st->mass * g;
     // what the next unit puts on this unit's hitch
     double H = 0, xh = 0;
     if (u + 1 < v->n_units) {
@@ -99,35 +131,8 @@ static void axle_loads(ch_vehicle* v, int u, int laden) {
         H = next->hitch_load;
         xh = v->units[u + 1].hitch.position;
     }
-    int n = unit->n_axles;
-    for (int i = 0; i < CH_MAX_AXLES; i++)
-        st->axle_load[i] = 0;
-    int towed = (u > 0);
-    int rests_on_axles = !towed || (unit->hitch.kind == CH_HITCH_DRAWBAR && n >= 2);
-    if (rests_on_axles) {
-        // front axle and rear group; moments about the front axle
-        double x_rear = 0;
-        for (int i = 1; i < n; i++)
-            x_rear += unit->axles[i].position;
-        x_rear /= (n - 1);
-        double x_front = unit->axles[0].position;
-        double rear = (W * (st->a - x_front) + H * (xh - x_front)) / (x_rear - x_front);
-        double front = W + H - rear;
-        st->axle_load[0] = front;
-        for (int i = 1; i < n; i++)
-            st->axle_load[i] = rear / (n - 1);
-        st->hitch_load = 0;
-    } else {
-        // hitch (the reference point, x = 0) and the axle group; moments about the hitch
-        double x_group = 0;
-        for (int i = 0; i < n; i++)
-            x_group += unit->axles[i].position;
-        x_group /= n;
-        double group = (W * st->a + H * xh) / x_group;
-        for (int i = 0; i < n; i++)
-            st->axle_load[i] = group / n;
-        st->hitch_load = W + H - group;
-    }
+    ch_unit_static_loads(&v->units[u], u > 0, st->mass * v->environment.gravity, st->a, H, xh,
+                         st->axle_load, &st->hitch_load);
 }
 
 ch_status ch_vehicle_derive(ch_vehicle* v, ch_error* err) {

@@ -47,6 +47,16 @@ void ch_vehicle_name_axles(ch_vehicle* v);
 /// quantities. Messages point at the key's line through the marks.
 ch_status ch_vehicle_validate(ch_vehicle* v, ch_error* err);
 ch_status ch_vehicle_derive(ch_vehicle* v, ch_error* err);
+/// Static loads of one unit (G&M 20.3): weight W [N] with its centre of mass a behind the
+/// reference point, and the load H on its hitch at xh from the unit behind; fills axle_load
+/// (CH_MAX_AXLES) and hitch_load, this unit's load on the hitch of the unit before it.
+void ch_unit_static_loads(const ch_unit* unit, int towed, double W, double a, double H, double xh,
+                          double* axle_load, double* hitch_load);
+/// Whether the unit rests on its axles alone (a motor vehicle, a drawbar trailer with two or
+/// more axles) rather than on its hitch and its axles.
+int ch_unit_rests_on_axles(const ch_unit* unit, int towed);
+/// The mean position of the axles that carry what the front axle (or the hitch) does not.
+double ch_unit_support_position(const ch_unit* unit, int towed);
 /// Checks that need the static loads: a sprung mass, a positive load on every axle and no
 /// negative hitch load in both states; each tire's cornering stiffness at its load is positive.
 ch_status ch_vehicle_check_loads(const ch_vehicle* v, ch_error* err);

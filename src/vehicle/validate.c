@@ -494,35 +494,10 @@ static const char* state_name(int laden) {
     return laden ? "laden" : "unladen";
 }
 
-// what the unit's own weight alone (nothing from a unit behind) puts on each axle and on its
-// hitch, by the moments of the derivation (G&M 20.3)
-static void own_loads(const ch_unit* unit, double mass, double a, double g, int towed,
-                      double* axle, double* hitch) {
-    int n = unit->n_axles;
-    double W = mass * g, x0 = unit->axles[0].position, xr = 0;
-    *hitch = 0;
-    if (!towed || (unit->hitch.kind == CH_HITCH_DRAWBAR && n >= 2)) {
-        for (int i = 1; i < n; i++)
-            xr += unit->axles[i].position / (n - 1);
-        double rear = W * (a - x0) / (xr - x0);
-        axle[0] = W - rear;
-        for (int i = 1; i < n; i++)
-            axle[i] = rear / (n - 1);
-        return;
-    }
-    for (int i = 0; i < n; i++)
-        xr += unit->axles[i].position / n;
-    double group = W * a / xr;
-    for (int i = 0; i < n; i++)
-        axle[i] = group / n;
-    *hitch = W - group;
-}
-
-// the first axle without a positive load, or -1; hitch: 1 when the hitch load is negative
-static int first_unloaded(const ch_unit* unit, const double* axle, double hitch, int towed, int* lifts) {
-    *lifts = towed && hitch < 0;
+// the first axle without a positive load, or -1
+static int first_unloaded(const ch_unit* unit, const double* axle_load) {
     for (int i = 0; i < unit->n_axles; i++)
-        if (!(axle[i] > 0))
+        if (!(axle_load[i] > 0))
             return i;
     return -1;
 }
@@ -545,25 +520,21 @@ ch_status ch_vehicle_check_loads(const ch_vehicle* v, ch_error* err) {
                                    "the axles)",
                                    unit->body.mass, unsprung);
         }
-        // the support the weight must lie ahead of: the rear axle (group) of a unit on its
-        // axles, the axle group of a unit on its hitch
-        int on_axles = !towed || (unit->hitch.kind == CH_HITCH_DRAWBAR && unit->n_axles >= 2);
-        double x_back = 0;
-        for (int i = on_axles; i < unit->n_axles; i++)
-            x_back += unit->axles[i].position / (unit->n_axles - on_axles);
+        // the weight must lie between the front axle (or the hitch) and the support behind it
         snprintf(limits, sizeof limits, "between %.4g and %.4g m behind the %s",
-                 on_axles ? unit->axles[0].position : 0.0, x_back, towed ? "hitch" : "front axle");
+                 ch_unit_rests_on_axles(unit, towed) ? unit->axles[0].position : 0.0,
+                 ch_unit_support_position(unit, towed), towed ? "hitch" : "front axle");
+        // the unit on its own, nothing on its hitch from a unit behind (a tractor or car
+        // without its trailer, a trailer on its own hitch)
         double axle[CH_MAX_AXLES], hitch;
-        int lifts;
-        own_loads(unit, unit->body.mass, unit->body.a, g, towed, axle, &hitch);
-        int body_alone_ok = first_unloaded(unit, axle, hitch, towed, &lifts) < 0 && !lifts;
+        ch_unit_static_loads(unit, towed, unit->body.mass * g, unit->body.a, 0, 0, axle, &hitch);
+        int body_alone_ok = first_unloaded(unit, axle) < 0 && !(towed && hitch < 0);
         for (int laden = 0; laden <= 1; laden++) {
             const ch_mass_state* st = laden ? &v->derived.units[u].laden : &v->derived.units[u].unladen;
-            // the unit on its own (a tractor or car without its trailer, a trailer on its own
-            // hitch): the key that moved its centre of mass
-            own_loads(unit, st->mass, st->a, g, towed, axle, &hitch);
-            int bad = first_unloaded(unit, axle, hitch, towed, &lifts);
-            if (bad >= 0 || lifts) {
+            // the key that moved its centre of mass
+            ch_unit_static_loads(unit, towed, st->mass * g, st->a, 0, 0, axle, &hitch);
+            int bad = first_unloaded(unit, axle);
+            if (bad >= 0 || (towed && hitch < 0)) {
                 if (laden && unit->n_payload > 0)
                     snprintf(key, sizeof key, "%spayload", pre);
                 else if (unit->n_occupants > 0 && body_alone_ok)
