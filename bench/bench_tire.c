@@ -30,33 +30,30 @@ static double fz[N], ka[N], al[N], ga[N], vx[N], fx[N], fy[N], mz[N], mx[N], my[
 static volatile double sink;
 static ch_tire tire;
 
-// one trial of each measurement: ns per evaluation
-static double pure_scalar(void) {
-    double acc = 0, t0 = now();
-    int reps = 4;
-    for (int r = 0; r < reps; r++)
-        for (int i = 0; i < N; i++) {
-            ch_tire_input in = {fz[i], 0, al[i], ga[i], vx[i], 0, 0};
-            acc += ch_tire_eval_fy_pure(&tire, &in);
-        }
-    sink = acc;
-    return (now() - t0) / (reps * (double)N) * 1e9;
-}
-
-// the same calls, each one's camber angle made to depend on the previous result (by a term
-// that rounds away): successive calls cannot overlap, so this is the latency of one call, the
-// figure for a model that needs each force before the next step
-static double pure_latency(void) {
+// one trial of each measurement: ns per evaluation. chained: each call's camber angle made to
+// depend on the previous result (by a term that rounds away), so that successive calls cannot
+// overlap: the latency of one call, the figure for a model that needs each force before the
+// next step (a constant argument, so that the independent form has no such dependency)
+static inline __attribute__((always_inline)) double pure_calls(int chained) {
     double acc = 0, prev = 0, t0 = now();
     int reps = 4;
     for (int r = 0; r < reps; r++)
         for (int i = 0; i < N; i++) {
-            ch_tire_input in = {fz[i], 0, al[i], ga[i] + prev * 1e-300, vx[i], 0, 0};
+            double gamma = chained ? ga[i] + prev * 1e-300 : ga[i];
+            ch_tire_input in = {fz[i], 0, al[i], gamma, vx[i], 0, 0};
             prev = ch_tire_eval_fy_pure(&tire, &in);
             acc += prev;
         }
     sink = acc;
     return (now() - t0) / (reps * (double)N) * 1e9;
+}
+
+static double pure_scalar(void) {
+    return pure_calls(0);
+}
+
+static double pure_latency(void) {
+    return pure_calls(1);
 }
 
 static double pure_batch(void) {
