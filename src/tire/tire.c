@@ -449,7 +449,15 @@ static int input_finite(const ch_tire_input* in) {
            isfinite(in->vx) && isfinite(in->p);
 }
 
-void ch_tire_eval(const ch_tire* t, const ch_tire_input* in, ch_tire_output* out) {
+// The scalar entry points start on 64 bytes like the kernel's clones (mf_eval.c): with the
+// default 16, the pure-Fy benchmark measured 63 or 94 ns by where the linker put this wrapper.
+#ifdef __GNUC__
+#define CH_ENTRY_ALIGN __attribute__((aligned(64)))
+#else
+#define CH_ENTRY_ALIGN
+#endif
+
+CH_ENTRY_ALIGN void ch_tire_eval(const ch_tire* t, const ch_tire_input* in, ch_tire_output* out) {
     memset(out, 0, sizeof *out);
     if (!t || t->kind == CH_TIRE_NONE) {
         out->flags = CH_TIRE_FLAG_NOT_READY;
@@ -484,7 +492,7 @@ void ch_tire_eval(const ch_tire* t, const ch_tire_input* in, ch_tire_output* out
     }
 }
 
-double ch_tire_eval_fy_pure(const ch_tire* t, const ch_tire_input* in) {
+CH_ENTRY_ALIGN double ch_tire_eval_fy_pure(const ch_tire* t, const ch_tire_input* in) {
     if (!t || !input_finite(in))
         return 0.0;
     if (ch_tire_is_mf(t->kind))
@@ -496,7 +504,7 @@ double ch_tire_eval_fy_pure(const ch_tire* t, const ch_tire_input* in) {
     return o.fy;
 }
 
-void ch_tire_eval_forces(const ch_tire* t, const ch_tire_input* in, ch_tire_forces* out) {
+CH_ENTRY_ALIGN void ch_tire_eval_forces(const ch_tire* t, const ch_tire_input* in, ch_tire_forces* out) {
     if (!out)
         return;
     if (t && input_finite(in) && ch_tire_is_mf(t->kind)) {
