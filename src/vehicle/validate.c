@@ -553,9 +553,8 @@ ch_status ch_vehicle_check_loads(const ch_vehicle* v, ch_error* err) {
                                        state_name(laden), st->a, -hitch, limits);
             }
             // with the load of the unit behind on its hitch
-            for (int i = 0; i < unit->n_axles; i++) {
-                if (st->axle_load[i] > 0)
-                    continue;
+            int i = first_unloaded(unit, st->axle_load);
+            if (i >= 0) {
                 snprintf(key, sizeof key, "trailers[%d].hitch.position", u);
                 return ch_vehicle_fail(v, err, key,
                                        "the %s load of %s on this hitch puts %.6g N on axle '%s': every "
