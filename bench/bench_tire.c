@@ -1,9 +1,11 @@
 // Tire benchmark: nanoseconds per evaluation of the MF 6.1 sample tire on one core,
 // scalar and batched, for pure slip (Fy only) and combined slip (Fx, Fy, Mz together).
 // Run: tools/bench bench_tire, or build-bench/bench/bench_tire [--trials N] [--only NAME]
-// [path/to/file.tir], NAME one of pure-scalar, pure-latency, pure-batch, comb-scalar, comb-batch,
-// full-scalar (ch_tire_eval: Fx Fy Mz Mx My, radii, mu and trail; no target). pure-latency is
-// pure-scalar with each call waiting for the previous one's result (no target).
+// [path/to/file.tir], NAME one of pure-scalar, pure-latency, pure-sweep, pure-batch, comb-scalar,
+// comb-batch, full-scalar (ch_tire_eval: Fx Fy Mz Mx My, radii, mu and trail; no target).
+// pure-scalar changes the load at every call; pure-latency is pure-scalar with each call waiting
+// for the previous one's result (no target); pure-sweep evaluates 64 slip angles at each prepared
+// load (ch_tire_fy_at_load), the preparation included.
 // Each figure is measured in N trials (default 31, each a few milliseconds long) and printed as the
 // best and the median: other processes on the machine only ever add time, so the best is the
 // machine's figure and the median says how loaded it was. Targets (2-core CI machine): pure 40 ns
@@ -54,6 +56,24 @@ static double pure_scalar(void) {
 
 static double pure_latency(void) {
     return pure_calls(1);
+}
+
+// ch_tire_fy_at_load: a slip-angle sweep, SWEEP angles at each of N / SWEEP loads (random
+// load, camber and speed), the load's preparation (ch_tire_fy_load_prepare) included in the time
+#define SWEEP 64
+static double pure_sweep(void) {
+    double acc = 0, t0 = now();
+    int reps = 4;
+    for (int r = 0; r < reps; r++)
+        for (int j = 0; j < N; j += SWEEP) {
+            ch_tire_input in = {fz[j], 0, 0, ga[j], 0, 0, 0};
+            ch_tire_fy_load at;
+            ch_tire_fy_load_prepare(&tire, &in, &at);
+            for (int i = j; i < j + SWEEP; i++)
+                acc += ch_tire_fy_at_load(&at, al[i], vx[i]);
+        }
+    sink = acc;
+    return (now() - t0) / (reps * (double)N) * 1e9;
 }
 
 static double pure_batch(void) {
@@ -153,6 +173,7 @@ int main(int argc, char** argv) {
         double target;
     } runs[] = {{"pure-scalar", "pure slip Fy      scalar ", pure_scalar, 40},
                 {"pure-latency", "pure slip Fy      latency", pure_latency, 0},
+                {"pure-sweep", "pure slip Fy      sweep  ", pure_sweep, 40},
                 {"pure-batch", "pure slip Fy      batched", pure_batch, 10},
                 {"comb-scalar", "combined Fx Fy Mz scalar ", comb_scalar, 300},
                 {"comb-batch", "combined Fx Fy Mz batched", comb_batch, 100},

@@ -200,6 +200,31 @@ CH_API void ch_tire_eval(const ch_tire* t, const ch_tire_input* in, ch_tire_outp
 /// Pure lateral slip force Fy0 (kappa = 0) at one point: the fast path for handling.
 CH_API double ch_tire_eval_fy_pure(const ch_tire* t, const ch_tire_input* in);
 
+/// The pure lateral force at one load, camber and pressure, prepared for many slip angles (a
+/// sweep, the inversion of Fy(alpha) at a given load): the terms of Fy0 that do not depend on
+/// the slip angle (Pacejka 4.E20 - 4.E30) are computed once by ch_tire_fy_load_prepare. The
+/// fields are set by ch_tire_fy_load_prepare and read by ch_tire_fy_at_load only.
+typedef struct ch_tire_fy_load {
+    const ch_tire* tire;
+    ch_tire_input in;          // the prepared fz, gamma, p and ignore_limits (alpha, vx unused)
+    int fast;                  // an MF kind without friction decay: the terms below are set
+    int is52;                  // MF 5.2 equations
+    double vxlow;              // [m/s] at or below it, the low-speed model (general evaluation)
+    double alpha_lo, alpha_hi; // [rad] saturation of the slip angle (ALPMIN/ALPMAX)
+    double kya, kya_p, shy_a, shy_b, ey0, ey_a, ey_b, qy, cy, dy, svy;
+} ch_tire_fy_load;
+
+/// Prepare the pure lateral force of t at in->fz, in->gamma, in->p with in->ignore_limits
+/// (in->alpha, in->kappa, in->vx are not used). No allocation; t must stay unchanged while s
+/// is used. Any kind: for the book's kinds s keeps the input only. Nullable: t, in (then every
+/// ch_tire_fy_at_load gives 0).
+CH_API void ch_tire_fy_load_prepare(const ch_tire* t, const ch_tire_input* in, ch_tire_fy_load* s);
+/// Fy0 at slip angle alpha [rad] and speed vx [m/s] at the prepared load: the same bits as
+/// ch_tire_eval_fy_pure with the prepared input and this alpha and vx. MF points at or below
+/// VXLOW, with LMUV != 0 or non-finite inputs, and the book's kinds, are evaluated by
+/// ch_tire_eval_fy_pure itself. No allocation.
+CH_API double ch_tire_fy_at_load(const ch_tire_fy_load* s, double alpha, double vx);
+
 /// The forces and the aligning moment of a combined-slip evaluation, ISO-W.
 typedef struct ch_tire_forces {
     double fx, fy;  // [N]

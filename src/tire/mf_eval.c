@@ -146,18 +146,6 @@ MF_INLINE void mf_radii(const mf_consts* c, const mf_result* r, double vx, ch_ti
     out->loaded_radius = rl > 0.0 ? rl : 0.0;
 }
 
-// The scalar kernel is cloned like the batch loops: in the x86-64-v3 clone the fused
-// multiply-adds of the elementary functions are single instructions; the baseline clone calls
-// libm's fma, which gives the same bits. The clones start on a 64-byte boundary: at GCC's
-// default 16 bytes the pure-Fy figure moved between 63 and 93 ns with unrelated code elsewhere
-// in the library (the instruction fetch of a ~2 kB straight-line body depends on it).
-#if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(__clang__)
-#define CH_CLONES                                                                                  \
-    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"),                   \
-                   optimize("schedule-insns", "align-functions=64")))
-#else
-#define CH_CLONES
-#endif
 
 // One point with the scalar kernel, in one of its compile-time variants: the fast one (speed
 // above VXLOW, LMUV = 0) or the general one, for MF 5.2 or 6.x; out_set is one of MF_OUT_*.

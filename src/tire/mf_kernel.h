@@ -136,14 +136,25 @@ MF_INLINE double mf_kya_shape(const mf_consts* c, double fz, double fz0p, double
     return mf_sin_b(MFP(PKY4) * mf_atan_nd(fz, den), bad);
 }
 
-// The pure lateral force's coefficients, up to the curve. alpha* = sn / ca (sn = sin(alpha)
-// sgn(Vx), ca = cos(alpha)): the slip enters the curve as B alpha_y = N / D without a division
-// (mf_curve); shy and By are formed only for Mz. Constant factors are grouped first so that
-// the batch computes their product once.
-MF_INLINE mf_fy0 mf_lateral_pre(const mf_consts* c, double fz, double dfz, double dpi, double fz0p,
-                                double sn, double ca, double gamma_s, double kya_shape, double rs,
-                                double lmuy_star, double lmuy_prime, int is52) {
-    mf_fy0 r;
+// The terms of the pure lateral force that do not depend on the slip angle: the load-,
+// pressure- and camber-dependent coefficients of (4.E19 - 4.E30). The slip angle enters
+// afterwards (mf_lateral_slip), so a sweep or an iteration over alpha at one load computes them
+// once (ch_tire_fy_load_prepare) and gets the same bits as the whole kernel.
+typedef struct mf_fy0_load {
+    double kya, kya_p;      // Kya (4.E25), Kya' (4.E39)
+    double shy_a, shy_b;    // alpha_y's numerator: fma(shy_a, ca, sn) (5.2),
+                            // fma(kya_p, fma(shy_a, ca, sn), shy_b ca) (6.x)
+    double ey0, ey_a, ey_b; // Ey = ey0 (ey_a + ey_b sgn(alpha_y)), at most 1 (4.E24)
+    double dy, qy, svy, cy; // D, C Dy + eps, SVy, C
+    double muy, shy, by;    // for the friction coefficient and Mz
+} mf_fy0_load;
+
+// The slip-independent part. Constant factors are grouped first so that the batch computes
+// their product once.
+MF_INLINE mf_fy0_load mf_lateral_load(const mf_consts* c, double fz, double dfz, double dpi,
+                                      double fz0p, double gamma_s, double kya_shape, double rs,
+                                      double lmuy_star, double lmuy_prime, int is52) {
+    mf_fy0_load r;
     double gs2 = gamma_s * gamma_s;
     // (4.E25) cornering stiffness
     double kya = (MFP(PKY1) * fz0p * MFP(LKY)) * mf_lin(1.0, MFP(PPY1), dpi) *
@@ -152,46 +163,75 @@ MF_INLINE mf_fy0 mf_lateral_pre(const mf_consts* c, double fz, double dfz, doubl
     // (4.E28) camber-induced vertical shift
     double svyg = (MFP(LKYC) * lmuy_prime) * fz * mf_lin(MFP(PVY3), MFP(PVY4), dfz) * gamma_s;
     double shy0 = MFP(LHY) * mf_lin(MFP(PHY1), MFP(PHY2), dfz);
-    double shy, ny, dy_n; // alpha_y = alpha* + SHy = ny / dy_n (4.E20)
     if (is52) {
         // MF-Tyre 5.2 manual: horizontal shift with the camber term PHY3
-        shy = mf_lin(shy0, MFP(PHY3) * MFP(LKYC), gamma_s) * rs;
-        ny = MF_FMA(shy, ca, sn);
-        dy_n = ca;
+        r.shy = mf_lin(shy0, MFP(PHY3) * MFP(LKYC), gamma_s) * rs;
+        r.shy_a = r.shy;
+        r.shy_b = 0.0;
     } else {
         // (4.E30) camber stiffness, (4.E27) horizontal shift
         double kyg0 =
             MFP(LKYC) * fz * mf_lin(MFP(PKY6), MFP(PKY7), dfz) * mf_lin(1.0, MFP(PPY5), dpi);
         double shb = kyg0 * gamma_s - svyg;
-        shy = (shy0 + shb / kya_p) * rs;
-        ny = MF_FMA(kya_p, MF_FMA(shy0 * rs, ca, sn), rs * shb * ca);
-        dy_n = kya_p * ca;
+        r.shy = (shy0 + shb / kya_p) * rs;
+        r.shy_a = shy0 * rs;
+        r.shy_b = rs * shb;
     }
     // (4.E29)
     double svy = mf_lin(svyg, (MFP(LVY) * lmuy_prime) * fz, mf_lin(MFP(PVY1), MFP(PVY2), dfz));
-    svy *= rs;
-    double sgn_ay = mf_xorsign(mf_sign1(ny), dy_n); // sign of alpha_y (1 at 0)
-    double cy = MFP(PCY1) * MFP(LCY);               // (4.E21)
+    r.svy = svy * rs;
+    r.cy = MFP(PCY1) * MFP(LCY); // (4.E21)
     double muy = (c->sgn_dy * lmuy_star) * mf_lin(MFP(PDY1), MFP(PDY2), dfz) *
                  mf_lin(1.0, mf_lin(MFP(PPY3), MFP(PPY4), dpi), dpi) *
                  mf_lin(1.0, -MFP(PDY3), gs2); // (4.E23)
-    double dy = muy * fz;                      // (4.E22)
-    double ey = MFP(LEY) * mf_lin(MFP(PEY1), MFP(PEY2), dfz) *
-                mf_lin(mf_lin(1.0, MFP(PEY5), gs2), -mf_lin(MFP(PEY3), MFP(PEY4), gamma_s),
-                       sgn_ay); // (4.E24)
-    ey = ey > 1.0 ? 1.0 : ey;
-    double qy = cy * dy + MF_EPS * mf_sign1(dy); // By = Kya / qy (4.E26)
-    r.n = kya * ny;
-    r.d = qy * dy_n;
-    r.ey = ey;
-    r.dy = dy;
-    r.muy = fz == 0.0 ? 0.0 : muy;
+    r.dy = muy * fz;                           // (4.E22)
+    // (4.E24) without the sign of alpha_y
+    r.ey0 = MFP(LEY) * mf_lin(MFP(PEY1), MFP(PEY2), dfz);
+    r.ey_a = mf_lin(1.0, MFP(PEY5), gs2);
+    r.ey_b = -mf_lin(MFP(PEY3), MFP(PEY4), gamma_s);
+    r.qy = r.cy * r.dy + MF_EPS * mf_sign1(r.dy); // By = Kya / qy (4.E26)
     r.kya = kya;
-    r.shy = shy;
-    r.svy = svy;
-    r.by = kya / qy;
-    r.cy = cy;
+    r.kya_p = kya_p;
+    r.muy = fz == 0.0 ? 0.0 : muy;
+    r.by = kya / r.qy;
     return r;
+}
+
+// The slip part, up to the curve. alpha* = sn / ca (sn = sin(alpha) sgn(Vx), ca = cos(alpha)):
+// the slip enters the curve as B alpha_y = N / D without a division (mf_curve).
+MF_INLINE mf_fy0 mf_lateral_slip(const mf_fy0_load* l, double sn, double ca, int is52) {
+    mf_fy0 r;
+    double ny, dy_n; // alpha_y = alpha* + SHy = ny / dy_n (4.E20)
+    if (is52) {
+        ny = MF_FMA(l->shy_a, ca, sn);
+        dy_n = ca;
+    } else {
+        ny = MF_FMA(l->kya_p, MF_FMA(l->shy_a, ca, sn), l->shy_b * ca);
+        dy_n = l->kya_p * ca;
+    }
+    double sgn_ay = mf_xorsign(mf_sign1(ny), dy_n);        // sign of alpha_y (1 at 0)
+    double ey = l->ey0 * mf_lin(l->ey_a, l->ey_b, sgn_ay); // (4.E24)
+    ey = ey > 1.0 ? 1.0 : ey;
+    r.n = l->kya * ny;
+    r.d = l->qy * dy_n;
+    r.ey = ey;
+    r.dy = l->dy;
+    r.muy = l->muy;
+    r.kya = l->kya;
+    r.shy = l->shy;
+    r.svy = l->svy;
+    r.by = l->by;
+    r.cy = l->cy;
+    return r;
+}
+
+// The pure lateral force's coefficients, up to the curve
+MF_INLINE mf_fy0 mf_lateral_pre(const mf_consts* c, double fz, double dfz, double dpi, double fz0p,
+                                double sn, double ca, double gamma_s, double kya_shape, double rs,
+                                double lmuy_star, double lmuy_prime, int is52) {
+    mf_fy0_load l =
+        mf_lateral_load(c, fz, dfz, dpi, fz0p, gamma_s, kya_shape, rs, lmuy_star, lmuy_prime, is52);
+    return mf_lateral_slip(&l, sn, ca, is52);
 }
 
 // Fy0 (4.E19) from its coefficients, negated when running backwards

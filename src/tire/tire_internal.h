@@ -7,6 +7,19 @@
 #include "tire/mf_kernel.h"
 #include "tire/mf_params.h"
 
+// The scalar kernel is cloned like the batch loops: in the x86-64-v3 clone the fused
+// multiply-adds of the elementary functions are single instructions; the baseline clone calls
+// libm's fma, which gives the same bits. The clones start on a 64-byte boundary: at GCC's
+// default 16 bytes the pure-Fy figure moved between 63 and 93 ns with unrelated code elsewhere
+// in the library (the instruction fetch of a ~2 kB straight-line body depends on it).
+#if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(__clang__)
+#define CH_CLONES                                                                                  \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"),                   \
+                   optimize("schedule-insns", "align-functions=64")))
+#else
+#define CH_CLONES
+#endif
+
 // parameter table of the Magic Formula kinds
 extern const char* const ch_mf_param_names[MF_PARAM_COUNT];
 extern const ch_dim ch_mf_param_dims[MF_PARAM_COUNT];

@@ -6,6 +6,7 @@
 //   - continuity along slip, speed and load;
 //   - no NaN or Inf anywhere in the input box, Fz = 0, Vx -> 0, |kappa| -> 1, |alpha| -> pi/2;
 //   - negative Fz gives zero force and a flag;
+//   - the pure lateral force at a prepared load is the fast path's, bit for bit;
 //   - the ISO-W sign convention: alpha > 0 gives Fy < 0 and Mz > 0, kappa > 0 gives Fx > 0,
 //     gamma > 0 gives Fy < 0 (camber thrust toward the lean).
 #include "ch_test.h"
@@ -222,12 +223,15 @@ Test(tire_battery, continuity) {
     }
 }
 
+// the input box: loads (negative ones in N, the others as multiples of the case's load), slips,
+// inclinations and speeds, with the edges Fz = 0, Vx -> 0, |kappa| -> 1, |alpha| -> pi/2
+static const double fzs[] = {-100, 0, 1e-3, 0.5, 1, 2, 3};
+static const double kappas[] = {-1, -0.999, -0.5, 0, 1e-9, 0.3, 0.999, 1};
+static const double alphas[] = {-M_PI / 2, -1.5, -0.3, 0, 1e-9, 0.2, 1.5, M_PI / 2};
+static const double gammas[] = {-0.2, 0, 0.2};
+static const double vxs[] = {-20, -0.5, 0, 1e-6, 0.5, 1, 20, 60};
+
 Test(tire_battery, finite_everywhere_in_the_input_box) {
-    double fzs[] = {-100, 0, 1e-3, 0.5, 1, 2, 3};
-    double kappas[] = {-1, -0.999, -0.5, 0, 1e-9, 0.3, 0.999, 1};
-    double alphas[] = {-M_PI / 2, -1.5, -0.3, 0, 1e-9, 0.2, 1.5, M_PI / 2};
-    double gammas[] = {-0.2, 0, 0.2};
-    double vxs[] = {-20, -0.5, 0, 1e-6, 0.5, 1, 20, 60};
     for (int k = 0; k < n_cases; k++) {
         tire_case* c = &cases[k];
         int bad = 0;
@@ -269,6 +273,34 @@ Test(tire_battery, finite_everywhere_in_the_input_box) {
         for (int q = 0; q < 5; q++)
             for (int i = 0; i < 4; i++)
                 cr_expect(isfinite(out[q][i]), "%s: batch output %d,%d", c->name, q, i);
+    }
+}
+
+// the pure lateral force at a prepared load (ch_tire_fy_at_load) is the fast path's own value,
+// bit for bit, over the whole input box of every kind
+Test(tire_battery, prepared_load_gives_the_pure_slip_bits) {
+    for (int k = 0; k < n_cases; k++) {
+        tire_case* c = &cases[k];
+        int bad = 0;
+        for (int a = 0; a < 7; a++)
+            for (int g = 0; g < 3; g++) {
+                double fz = fzs[a] < 0 ? fzs[a] : fzs[a] * c->fz_nom;
+                ch_tire_input in = {fz, 0, 0, gammas[g], 0, 0, 0};
+                ch_tire_fy_load at;
+                ch_tire_fy_load_prepare(&c->tire, &in, &at);
+                for (int d = 0; d < 8; d++)
+                    for (int v = 0; v < 8; v++) {
+                        in.alpha = alphas[d];
+                        in.vx = vxs[v];
+                        double want = ch_tire_eval_fy_pure(&c->tire, &in);
+                        double got = ch_tire_fy_at_load(&at, alphas[d], vxs[v]);
+                        if (memcmp(&got, &want, sizeof got) != 0 && bad++ < 5)
+                            cr_expect_fail("%s: Fz %g gamma %g alpha %g vx %g: %.17g, fast path "
+                                           "%.17g",
+                                           c->name, fz, gammas[g], alphas[d], vxs[v], got, want);
+                    }
+            }
+        cr_expect_eq(bad, 0, "%s: %d points differ", c->name, bad);
     }
 }
 

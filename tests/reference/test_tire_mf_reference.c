@@ -243,6 +243,28 @@ static void check_set(const char* tire_path, const char* csv_name, grid_kind gri
                           peak[ck->scale_col]);
         }
     }
+    // the pure lateral force at a prepared load, against the same data and tolerance
+    if (grid == GRID_PURE_LATERAL)
+        for (size_t i = 0; i < table.n; i++) {
+            const ref_row* r = &table.rows[i];
+            double peak = 0.0;
+            for (size_t j = 0; j < table.n; j++)
+                if (same_curve(grid, r, &table.rows[j]))
+                    peak = fmax(peak, fabs(table.rows[j].v[COL_FY]));
+            ch_tire_input in = {
+                .fz = r->v[COL_FZ], .gamma = r->v[COL_GAMMA], .ignore_limits = ignore_limits};
+            ch_tire_fy_load at;
+            ch_tire_fy_load_prepare(&tire, &in, &at);
+            double got = ch_tire_fy_at_load(&at, r->v[COL_ALPHA], r->v[COL_VX]);
+            double tol = PURE_FORCE_TOL * peak;
+            int ok = isfinite(got) && fabs(got - r->v[COL_FY]) <= tol;
+            if (ok)
+                continue;
+            failures++;
+            if (reported++ < MAX_REPORTED)
+                cr_expect(ok, "%s row %zu: Fy at a prepared load %.17g, reference %.17g", csv_name,
+                          i + 1, got, r->v[COL_FY]);
+        }
     cr_expect_eq(failures, 0, "%s: %d of %zu comparisons out of tolerance (%d shown)", csv_name,
                  failures, table.n * (size_t)n_checks,
                  reported < MAX_REPORTED ? reported : MAX_REPORTED);

@@ -95,6 +95,10 @@ Test(tire_mf, pure_slip_closed_form) {
             CH_EXPECT_REL(o.fy, fy0_hand(loads[j], alphas[i]), 1e-12, "Fy0");
             CH_EXPECT_REL(ch_tire_eval_fy_pure(&t, &in), fy0_hand(loads[j], alphas[i]), 1e-12,
                           "Fy0 fast path");
+            ch_tire_fy_load at;
+            ch_tire_fy_load_prepare(&t, &in, &at);
+            CH_EXPECT_REL(ch_tire_fy_at_load(&at, alphas[i], 20), fy0_hand(loads[j], alphas[i]),
+                          1e-12, "Fy0 at a prepared load");
             in.alpha = 0;
             in.kappa = kappas[i];
             ch_tire_eval(&t, &in, &o);
@@ -379,16 +383,21 @@ Test(tire_mf, batch_loops_agree_with_each_other_and_the_scalar_kernel) {
     cr_expect(differ, "LMUV = 0.3 changes Fy");
 }
 
-// Fx, Fy, Mz alone are the combined-slip evaluation's own values, bit for bit, for every kind
-// and route (fast and low-speed loops, MF 5.2 and 6.1, limits, no load, bad input)
-Test(tire_mf, forces_only_path_gives_the_same_bits) {
-    ch_tire tires[4];
+// the tires of the same-bits tests: MF 6.1, 6.2, 5.2 and an '89 set
+static void route_tires(ch_tire tires[4]) {
     ch_error e;
     CH_ASSERT_OK(ch_tire_load_tir(MF61_FILE, &tires[0], &e), &e);
     CH_ASSERT_OK(ch_tire_load_tir(CH_SHARED_DIR "/data/tires/TNO_car205_60R15.tir", &tires[1], &e),
                  &e);
     tires[2] = small_set(CH_TIRE_MF52);
     CH_ASSERT_OK(ch_tire_init(&tires[3], CH_TIRE_MF89, &e), &e);
+}
+
+// Fx, Fy, Mz alone are the combined-slip evaluation's own values, bit for bit, for every kind
+// and route (fast and low-speed loops, MF 5.2 and 6.1, limits, no load, bad input)
+Test(tire_mf, forces_only_path_gives_the_same_bits) {
+    ch_tire tires[4];
+    route_tires(tires);
     unsigned s = 11;
     for (int k = 0; k < 4; k++)
         for (int i = 0; i < 2000; i++) {
@@ -415,6 +424,53 @@ Test(tire_mf, forces_only_path_gives_the_same_bits) {
         }
 }
 
+// the pure lateral force at a prepared load is ch_tire_eval_fy_pure's, bit for bit, on every
+// route: the fast path, the low-speed model, backward running, friction decay (LMUV), given
+// pressures, saturated and ignored limits, no or negative load, |alpha| beyond pi/2 (the libm
+// branch), non-finite inputs, MF 5.2 / 6.1 / 6.2 and a book kind
+Test(tire_mf, fy_at_prepared_load_gives_the_same_bits) {
+    ch_tire tires[5];
+    ch_error e;
+    route_tires(tires);
+    tires[4] = tires[0];
+    CH_ASSERT_OK(ch_tire_set_param(&tires[4], "LMUV", 0.3, &e), &e);
+    unsigned s = 23;
+    int compared = 0;
+    for (int k = 0; k < 5; k++)
+        for (int i = 0; i < 400; i++) {
+            ch_tire_input q = {i % 11 == 0 ? frand(&s, -500, 0) : frand(&s, 0, 14000),
+                               frand(&s, -0.5, 0.5), // not used
+                               0,
+                               frand(&s, -0.3, 0.3),
+                               0,
+                               i % 5 == 0 ? frand(&s, 1.5e5, 3e5) : 0,
+                               i % 3 == 0};
+            q.fz = i == 17 ? NAN : q.fz;
+            q.gamma = i == 29 ? INFINITY : q.gamma;
+            ch_tire_fy_load at;
+            ch_tire_fy_load_prepare(&tires[k], &q, &at);
+            for (int j = 0; j < 12; j++) {
+                q.alpha = j == 11 ? frand(&s, -2.5, 2.5) : frand(&s, -1.2, 1.2);
+                q.vx = j % 4 == 0 ? frand(&s, -3, 3) : frand(&s, -40, 60);
+                q.alpha = (i == 31 && j == 3) ? NAN : q.alpha;
+                q.vx = (i == 37 && j == 5) ? -INFINITY : (j == 7 ? 0.0 : q.vx);
+                double want = ch_tire_eval_fy_pure(&tires[k], &q);
+                double got = ch_tire_fy_at_load(&at, q.alpha, q.vx);
+                cr_expect(memcmp(&got, &want, sizeof got) == 0,
+                          "tire %d load %d point %d (fz %g gamma %g alpha %g vx %g): %.17g, "
+                          "ch_tire_eval_fy_pure %.17g",
+                          k, i, j, q.fz, q.gamma, q.alpha, q.vx, got, want);
+                compared += want != 0.0;
+            }
+        }
+    cr_expect_gt(compared, 15000, "most points give a force (%d)", compared);
+    // nothing prepared: no tire
+    ch_tire_input q = {4000, 0, 0, 0, 0, 0, 0};
+    ch_tire_fy_load at;
+    ch_tire_fy_load_prepare(NULL, &q, &at);
+    cr_expect_eq(ch_tire_fy_at_load(&at, 0.1, 20), 0.0);
+}
+
 Test(tire_mf, hot_path_makes_no_allocation) {
     ch_tire t;
     ch_error e;
@@ -434,7 +490,9 @@ Test(tire_mf, hot_path_makes_no_allocation) {
         ch_tire_eval(&t, &in, &o);
         ch_tire_forces f;
         ch_tire_eval_forces(&t, &in, &f);
-        sum += o.fy + f.fx;
+        ch_tire_fy_load at;
+        ch_tire_fy_load_prepare(&t, &in, &at);
+        sum += o.fy + f.fx + ch_tire_fy_at_load(&at, al[(n + 1) & 63], 20);
     }
     ch_tire_batch_in bin = {fz, ka, al, ga, NULL, NULL, 0};
     ch_tire_batch_out bout = {fx, fy, mz, mx, my};
