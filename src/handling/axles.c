@@ -53,10 +53,12 @@ static double axle_mu_y(const ch_tire* t, int twin, double load, double vx) {
     enum { N = 140 };
     double best = 0.0, f[N + 1];
     int bi = 0;
+    ch_handling_side left, right;
+    ch_handling_side_prepare(&left, t, twin, 0, 0.5 * load, 0.0);
+    ch_handling_side_prepare(&right, t, twin, 1, 0.5 * load, 0.0);
     for (int k = 0; k <= N; k++) {
         double u = -0.7 * k / N;
-        f[k] = ch_handling_side_fy(t, twin, 0, 0.5 * load, u, 0.0, vx) +
-               ch_handling_side_fy(t, twin, 1, 0.5 * load, u, 0.0, vx);
+        f[k] = ch_handling_side_fy_at(&left, u, vx) + ch_handling_side_fy_at(&right, u, vx);
         if (f[k] > best) {
             best = f[k];
             bi = k;
@@ -185,6 +187,21 @@ double ch_handling_side_fy(const ch_tire* t, int twin, int right, double fz_side
     if (!(in.fz > 0.0))
         return 0.0; // the wheel has lifted
     return s * n * ch_tire_eval_fy_pure(t, &in);
+}
+
+void ch_handling_side_prepare(ch_handling_side* s, const ch_tire* t, int twin, int right,
+                              double fz_side, double gamma) {
+    s->n = twin ? 2.0 : 1.0;
+    s->sign = right ? -1.0 : 1.0;
+    ch_tire_input in = {.fz = fz_side / s->n, .kappa = 0.0, .gamma = s->sign * gamma, .p = 0.0};
+    s->lifted = !(in.fz > 0.0);
+    ch_tire_fy_load_prepare(t, &in, &s->load);
+}
+
+double ch_handling_side_fy_at(const ch_handling_side* s, double alpha, double vx) {
+    if (s->lifted)
+        return 0.0;
+    return s->sign * s->n * ch_tire_fy_at_load(&s->load, s->sign * alpha, vx);
 }
 
 double ch_handling_side_fy_mz(const ch_tire* t, int twin, int right, double fz_side, double alpha,

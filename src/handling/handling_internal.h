@@ -24,6 +24,17 @@ ch_status ch_handling_axles_at(const ch_vehicle* v, int unit, int laden, const d
 /// alpha and gamma are the ISO-W slip and inclination angles of that side's wheels.
 double ch_handling_side_fy(const ch_tire* t, int twin, int right, double fz_side, double alpha,
                            double gamma, double vx);
+/// One side of an axle at a fixed load and camber, prepared for many slip angles (the peak
+/// search and the slip-angle root of the non-linear steady state): ch_handling_side_fy_at gives
+/// the same bits as ch_handling_side_fy with the prepared arguments.
+typedef struct ch_handling_side {
+    ch_tire_fy_load load; // the tire at this side's load per tire and mirrored camber
+    double sign, n;       // -1 for the right side; tires on the side
+    int lifted;           // no load: no force
+} ch_handling_side;
+void ch_handling_side_prepare(ch_handling_side* s, const ch_tire* t, int twin, int right,
+                              double fz_side, double gamma);
+double ch_handling_side_fy_at(const ch_handling_side* s, double alpha, double vx);
 /// As ch_handling_side_fy with the aligning moment [N m] too (full evaluation).
 double ch_handling_side_fy_mz(const ch_tire* t, int twin, int right, double fz_side, double alpha,
                               double gamma, double vx, double* mz);

@@ -100,30 +100,52 @@ typedef struct nl_model {
     int use_toe, use_camber;
 } nl_model;
 
-// lateral force of axle i at kinematic slip angle u, lateral acceleration ay
-static double axle_force(const nl_model* m, int i, double ay, double u) {
+// the two sides of axle i at lateral acceleration ay: loads, steer and camber angles, and the
+// tires prepared at their loads for the slip-angle searches (without steering compliance)
+typedef struct nl_sides {
+    double fl, fr, el, er, gl, gr;
+    int compliant;
+    ch_handling_side left, right;
+} nl_sides;
+
+static void axle_sides(const nl_model* m, int i, double ay, nl_sides* s) {
     const nl_axle* a = &m->ax[i];
     double phi = m->roll_gradient * ay, df = a->transfer_gradient * ay;
-    double fl = 0.5 * a->load - df, fr = 0.5 * a->load + df;
-    if (fl < 0.0) { // the inner wheel has lifted: the outer one carries the axle
-        fl = 0.0;
-        fr = a->load;
+    s->fl = 0.5 * a->load - df;
+    s->fr = 0.5 * a->load + df;
+    if (s->fl < 0.0) { // the inner wheel has lifted: the outer one carries the axle
+        s->fl = 0.0;
+        s->fr = a->load;
     }
     double freq = m->mass * ay * a->share;
     double common = a->roll_steer * phi + a->compliance_steer * freq;
     double toe = m->use_toe ? a->toe : 0.0, cam = m->use_camber ? a->camber : 0.0;
-    double el = -toe + common, er = toe + common;
-    double gl = -cam + a->roll_camber * phi, gr = cam + a->roll_camber * phi;
-    if (!(a->steered && a->steer_compliance > 0.0))
-        return ch_handling_side_fy(a->tire, a->twin, 0, fl, u - el, gl, m->vx) +
-               ch_handling_side_fy(a->tire, a->twin, 1, fr, u - er, gr, m->vx);
+    s->el = -toe + common;
+    s->er = toe + common;
+    s->gl = -cam + a->roll_camber * phi;
+    s->gr = cam + a->roll_camber * phi;
+    s->compliant = a->steered && a->steer_compliance > 0.0;
+    if (!s->compliant) {
+        ch_handling_side_prepare(&s->left, a->tire, a->twin, 0, s->fl, s->gl);
+        ch_handling_side_prepare(&s->right, a->tire, a->twin, 1, s->fr, s->gr);
+    }
+}
+
+// lateral force of axle i at kinematic slip angle u, its sides prepared by axle_sides
+static double axle_force(const nl_model* m, int i, const nl_sides* s, double u) {
+    const nl_axle* a = &m->ax[i];
+    if (!s->compliant)
+        return ch_handling_side_fy_at(&s->left, u - s->el, m->vx) +
+               ch_handling_side_fy_at(&s->right, u - s->er, m->vx);
     // the steering compliance: wheel steer c (sum of the moments about the kingpins), found by
     // fixed-point iteration (the loop gain c (Mz,alpha + e C) is small)
     double esc = 0.0, f = 0.0;
     for (int it = 0; it < 60; it++) {
         double mzl, mzr;
-        double fyl = ch_handling_side_fy_mz(a->tire, a->twin, 0, fl, u - el - esc, gl, m->vx, &mzl);
-        double fyr = ch_handling_side_fy_mz(a->tire, a->twin, 1, fr, u - er - esc, gr, m->vx, &mzr);
+        double fyl =
+            ch_handling_side_fy_mz(a->tire, a->twin, 0, s->fl, u - s->el - esc, s->gl, m->vx, &mzl);
+        double fyr =
+            ch_handling_side_fy_mz(a->tire, a->twin, 1, s->fr, u - s->er - esc, s->gr, m->vx, &mzr);
         f = fyl + fyr;
         double mk = mzl + mzr - a->caster_trail * f;
         double next = a->steer_compliance * mk;
@@ -140,16 +162,25 @@ typedef struct nl_eq {
     const nl_model* m;
     int axle;
     double ay, target;
+    nl_sides sides;
 } nl_eq;
+
+static void nl_eq_init(nl_eq* e, const nl_model* m, int axle, double ay, double target) {
+    e->m = m;
+    e->axle = axle;
+    e->ay = ay;
+    e->target = target;
+    axle_sides(m, axle, ay, &e->sides);
+}
 
 static double neg_force(double u, void* p) {
     const nl_eq* e = p;
-    return -axle_force(e->m, e->axle, e->ay, u);
+    return -axle_force(e->m, e->axle, &e->sides, u);
 }
 
 static double force_residual(double u, void* p) {
     const nl_eq* e = p;
-    return axle_force(e->m, e->axle, e->ay, u) - e->target;
+    return axle_force(e->m, e->axle, &e->sides, u) - e->target;
 }
 
 #define U_MIN (-0.7)
@@ -163,7 +194,8 @@ typedef struct nl_work {
 // the largest force of axle i at ay, and the slip angle where it is (u < 0 side)
 static void axle_peak(nl_work* w, const nl_model* m, int i, double ay, double* u_peak,
                       double* f_peak) {
-    nl_eq e = {m, i, ay, 0.0};
+    nl_eq e;
+    nl_eq_init(&e, m, i, ay, 0.0);
     enum { N = 28 };
     double best = HUGE_VAL, bu = 0.0;
     int bi = 0;
@@ -205,7 +237,8 @@ static ch_status axle_slip(nl_work* w, const nl_model* m, int i, double ay, doub
                            ch_error* err) {
     double up, fp;
     axle_peak(w, m, i, ay, &up, &fp);
-    nl_eq e = {m, i, ay, m->mass * ay * m->ax[i].share};
+    nl_eq e;
+    nl_eq_init(&e, m, i, ay, m->mass * ay * m->ax[i].share);
     if (fp < e.target)
         return ch_error_set(err, CH_E_NO_SOLUTION, NULL, 0, NULL,
                             "axle %d cannot give %g N at %g m/s^2", i + 1, e.target, ay);
