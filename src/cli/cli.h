@@ -52,24 +52,29 @@ int cli_load(const char* name, const cli_common* c, ch_vehicle** out);
 /// renamed into place for files.
 typedef struct cli_output {
     FILE* f;
-    char* buf;        // memory stream (stdout)
+    char* buf; // memory stream (stdout)
     size_t len;
-    char path[1024];  // target file, "" for stdout
+    char path[1024]; // target file, "" for stdout
     char tmp[1040];
 } cli_output;
 
 int cli_output_open(cli_output* o, const char* path); // path NULL or "-": stdout; returns 0 or -1
-int cli_output_commit(cli_output* o);                  // write/rename; returns 0 or -1
-void cli_output_abort(cli_output* o);                  // discard
+int cli_output_commit(cli_output* o);                 // write/rename; returns 0 or -1
+void cli_output_abort(cli_output* o);                 // discard
 
+/// A result's writer: the text or, with json set, the JSON form (a CSV writer ignores json).
+typedef ch_status (*cli_writer)(const void* result, int json, FILE* f);
+/// Write result whole or not at all to path (NULL or "-": stdout) through write: open, write,
+/// commit, or discard on any failure (a file's failure is reported on stderr). 0 or -1.
+int cli_write_whole(const char* path, cli_writer write, const void* result, int json);
 
 // a command's own option: --name VALUE (or --name=VALUE), or a flag --name
 typedef struct cli_option {
-    const char* name;     // long name without dashes
-    char short_name;      // 0 for none
+    const char* name; // long name without dashes
+    char short_name;  // 0 for none
     int takes_value;
-    const char** value;   // where the value goes (takes_value)
-    int* flag;            // set to 1 (flags)
+    const char** value; // where the value goes (takes_value)
+    int* flag;          // set to 1 (flags)
 } cli_option;
 
 // what parsing gave: positional arguments and whether help was asked for

@@ -94,6 +94,15 @@ static int write_plots(const ch_brake_result* r, const char* dir) {
     return CLI_OK;
 }
 
+static ch_status write_result(const void* r, int json, FILE* f) {
+    return json ? ch_brake_write_json(r, f) : ch_brake_write_text(r, f);
+}
+
+static ch_status write_csv(const void* r, int json, FILE* f) {
+    (void)json;
+    return ch_brake_write_csv(r, f);
+}
+
 int cli_brake(int argc, char** argv) {
     const char* mu_text = NULL;
     const char* speed_text = NULL;
@@ -146,29 +155,11 @@ int cli_brake(int argc, char** argv) {
         ch_free(r);
         return rc;
     }
-    if (common.csv) {
-        cli_output csv;
-        if (cli_output_open(&csv, common.csv) != 0) {
-            ch_free(r);
-            return CLI_INPUT;
-        }
-        if (ch_brake_write_csv(r, csv.f) != CH_OK || cli_output_commit(&csv) != 0) {
-            cli_output_abort(&csv);
-            ch_free(r);
-            fprintf(stderr, "%s: cannot write\n", common.csv);
-            return CLI_INPUT;
-        }
-    }
-    cli_output out;
-    if (cli_output_open(&out, NULL) != 0) {
+    if (common.csv && cli_write_whole(common.csv, write_csv, r, 0) != 0) {
         ch_free(r);
-        return CLI_ANALYSIS;
+        return CLI_INPUT;
     }
-    s = common.json ? ch_brake_write_json(r, out.f) : ch_brake_write_text(r, out.f);
+    rc = cli_write_whole(NULL, write_result, r, common.json) == 0 ? CLI_OK : CLI_ANALYSIS;
     ch_free(r);
-    if (s != CH_OK) {
-        cli_output_abort(&out);
-        return CLI_ANALYSIS;
-    }
-    return cli_output_commit(&out) == 0 ? CLI_OK : CLI_ANALYSIS;
+    return rc;
 }

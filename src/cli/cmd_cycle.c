@@ -5,6 +5,15 @@
 #include <math.h>
 #include <string.h>
 
+static ch_status write_result(const void* r, int json, FILE* f) {
+    return json ? ch_cycle_write_json(r, f) : ch_cycle_write_text(r, f);
+}
+
+static ch_status write_csv(const void* r, int json, FILE* f) {
+    (void)json;
+    return ch_cycle_write_csv(r, f);
+}
+
 int cli_cycle(int argc, char** argv) {
     const char* cycle = NULL;
     const char* gears = NULL;
@@ -80,33 +89,16 @@ int cli_cycle(int argc, char** argv) {
         return cli_fail(&err);
     for (int i = 0; i < r->warnings.count; i++)
         fprintf(stderr, "warning: %s\n", r->warnings.text[i]);
-    if (common.csv) {
-        cli_output o;
-        if (cli_output_open(&o, common.csv) != 0 || ch_cycle_write_csv(r, o.f) != CH_OK) {
-            cli_output_abort(&o);
-            rc = CLI_INPUT;
-        } else if (cli_output_commit(&o) != 0) {
-            rc = CLI_INPUT;
-        }
-    }
+    if (common.csv && cli_write_whole(common.csv, write_csv, r, 0) != 0)
+        rc = CLI_INPUT;
     if (rc == CLI_OK && common.plot) {
         ch_plot* p = ch_cycle_plot_trace(r, &err);
         if (!p || ch_plot_save(p, common.plot, &err) != CH_OK)
             rc = cli_fail(&err);
         ch_plot_free(p);
     }
-    if (rc == CLI_OK) {
-        cli_output o;
-        if (cli_output_open(&o, NULL) != 0) {
-            rc = CLI_ANALYSIS;
-        } else if ((common.json ? ch_cycle_write_json(r, o.f) : ch_cycle_write_text(r, o.f)) !=
-                   CH_OK) {
-            cli_output_abort(&o);
-            rc = CLI_ANALYSIS;
-        } else if (cli_output_commit(&o) != 0) {
-            rc = CLI_ANALYSIS;
-        }
-    }
+    if (rc == CLI_OK && cli_write_whole(NULL, write_result, r, common.json) != 0)
+        rc = CLI_ANALYSIS;
     ch_cycle_result_free(r);
     return rc;
 }

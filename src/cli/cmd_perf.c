@@ -65,6 +65,15 @@ static int write_plots(const ch_perf_result* r, const ch_vehicle* v, const char*
     return bad ? cli_fail(&err) : CLI_OK;
 }
 
+static ch_status write_result(const void* r, int json, FILE* f) {
+    return json ? ch_perf_write_json(r, f) : ch_perf_write_text(r, f);
+}
+
+static ch_status write_csv(const void* r, int json, FILE* f) {
+    (void)json;
+    return ch_perf_write_csv(r, f);
+}
+
 int cli_perf(int argc, char** argv) {
     int laden = 0;
     const char* mu = NULL;
@@ -121,29 +130,12 @@ int cli_perf(int argc, char** argv) {
     for (int i = 0; i < r->warnings.count; i++)
         fprintf(stderr, "warning: %s\n", r->warnings.text[i]);
     rc = CLI_OK;
-    if (common.csv) {
-        cli_output co;
-        if (cli_output_open(&co, common.csv) != 0 || ch_perf_write_csv(r, co.f) != CH_OK) {
-            cli_output_abort(&co);
-            rc = CLI_INPUT;
-        } else if (cli_output_commit(&co) != 0) {
-            rc = CLI_INPUT;
-        }
-    }
+    if (common.csv && cli_write_whole(common.csv, write_csv, r, 0) != 0)
+        rc = CLI_INPUT;
     if (rc == CLI_OK && common.plot)
         rc = write_plots(r, v, common.plot);
-    if (rc == CLI_OK) {
-        cli_output out;
-        if (cli_output_open(&out, NULL) != 0) {
-            rc = CLI_ANALYSIS;
-        } else if ((common.json ? ch_perf_write_json(r, out.f) : ch_perf_write_text(r, out.f)) !=
-                   CH_OK) {
-            cli_output_abort(&out);
-            rc = CLI_ANALYSIS;
-        } else if (cli_output_commit(&out) != 0) {
-            rc = CLI_ANALYSIS;
-        }
-    }
+    if (rc == CLI_OK && cli_write_whole(NULL, write_result, r, common.json) != 0)
+        rc = CLI_ANALYSIS;
     ch_perf_result_free(r);
     ch_vehicle_free(v);
     return rc;

@@ -99,6 +99,15 @@ static int number_option(const char* name, const char* text, double lo, double h
     return 0;
 }
 
+static ch_status write_result(const void* r, int json, FILE* f) {
+    if (!json)
+        return ch_ride_result_write_text(r, f);
+    ch_json j;
+    ch_json_start(&j, f);
+    ch_ride_result_json(r, &j, NULL);
+    return ch_json_finish(&j);
+}
+
 int cli_ride(int argc, char** argv) {
     if (argc >= 2 && strcmp(argv[1], "weighting") == 0)
         return weighting(argc - 1, argv + 1);
@@ -221,23 +230,7 @@ int cli_ride(int argc, char** argv) {
     }
     for (int i = 0; i < r->warnings.count; i++)
         fprintf(stderr, "warning: %s\n", r->warnings.text[i]);
-    cli_output out;
-    if (cli_output_open(&out, NULL) != 0) {
-        free(r);
-        return CLI_ANALYSIS;
-    }
-    if (common.json) {
-        ch_json j;
-        ch_json_start(&j, out.f);
-        ch_ride_result_json(r, &j, NULL);
-        s = ch_json_finish(&j);
-    } else {
-        s = ch_ride_result_write_text(r, out.f);
-    }
+    rc = cli_write_whole(NULL, write_result, r, common.json) == 0 ? CLI_OK : CLI_ANALYSIS;
     free(r);
-    if (s != CH_OK) {
-        cli_output_abort(&out);
-        return CLI_ANALYSIS;
-    }
-    return cli_output_commit(&out) == 0 ? CLI_OK : CLI_ANALYSIS;
+    return rc;
 }

@@ -251,6 +251,20 @@ static ch_status eval_write_json(FILE* f, const char* arg, const tire_ref* t,
     return ch_json_finish(&j);
 }
 
+// what one evaluation prints, for cli_write_whole
+typedef struct eval_report {
+    const char* arg;
+    const tire_ref* t;
+    const ch_tire_input* in;
+    const ch_tire_output* o;
+} eval_report;
+
+static ch_status eval_write(const void* report, int json, FILE* f) {
+    const eval_report* r = report;
+    return json ? eval_write_json(f, r->arg, r->t, r->in, r->o)
+                : eval_write_text(f, r->t, r->in, r->o);
+}
+
 // the batch form: a CSV table in, the same rows with the results out
 static int eval_table(const char* cmd, const tire_ref* t, const char* path, const char* out_path) {
     FILE* in = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
@@ -332,17 +346,9 @@ static int cmd_eval(int argc, char** argv) {
         in.vx = default_vx(&t.model);
     ch_tire_output o;
     ch_tire_eval(&t.model, &in, &o);
-    cli_output out;
-    if (cli_output_open(&out, NULL) != 0)
-        return CLI_ANALYSIS;
-    ch_status s = common.json ? eval_write_json(out.f, args.positional[0], &t, &in, &o)
-                              : eval_write_text(out.f, &t, &in, &o);
-    if (s != CH_OK) {
-        cli_output_abort(&out);
-        return CLI_ANALYSIS;
-    }
     print_flag_warnings(o.flags, "");
-    return cli_output_commit(&out) == 0 ? CLI_OK : CLI_ANALYSIS;
+    eval_report report = {args.positional[0], &t, &in, &o};
+    return cli_write_whole(NULL, eval_write, &report, common.json) == 0 ? CLI_OK : CLI_ANALYSIS;
 }
 
 //---------------------------------- sweep --------------------------------------------------------
@@ -773,6 +779,20 @@ static ch_status props_write_json(FILE* f, const char* arg, const tire_ref* t, d
     return ch_json_finish(&j);
 }
 
+// what the linear properties print, for cli_write_whole
+typedef struct props_report {
+    const char* arg;
+    const tire_ref* t;
+    double vx;
+    const ch_tire_linear_props* p;
+} props_report;
+
+static ch_status props_write(const void* report, int json, FILE* f) {
+    const props_report* r = report;
+    return json ? props_write_json(f, r->arg, r->t, r->vx, r->p)
+                : props_write_text(f, r->t, r->vx, r->p);
+}
+
 static int cmd_props(int argc, char** argv) {
     const char *fz = NULL, *vx = NULL;
     const cli_option opts[] = {
@@ -812,16 +832,8 @@ static int cmd_props(int argc, char** argv) {
     ch_tire_linear_props p;
     if (ch_tire_linear_props_at(&t.model, load, speed, &p, &err) != CH_OK)
         return fail(cmd, &err);
-    cli_output out;
-    if (cli_output_open(&out, NULL) != 0)
-        return CLI_ANALYSIS;
-    ch_status s = common.json ? props_write_json(out.f, args.positional[0], &t, speed, &p)
-                              : props_write_text(out.f, &t, speed, &p);
-    if (s != CH_OK) {
-        cli_output_abort(&out);
-        return CLI_ANALYSIS;
-    }
-    return cli_output_commit(&out) == 0 ? CLI_OK : CLI_ANALYSIS;
+    props_report report = {args.positional[0], &t, speed, &p};
+    return cli_write_whole(NULL, props_write, &report, common.json) == 0 ? CLI_OK : CLI_ANALYSIS;
 }
 
 //---------------------------------- the command --------------------------------------------------

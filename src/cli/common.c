@@ -93,3 +93,16 @@ void cli_output_abort(cli_output* o) {
     free(o->buf);
     o->buf = NULL;
 }
+
+int cli_write_whole(const char* path, cli_writer write, const void* result, int json) {
+    cli_output o;
+    if (cli_output_open(&o, path) != 0)
+        return -1;
+    if (write(result, json, o.f) != CH_OK) {
+        if (o.path[0])
+            fprintf(stderr, "%s: cannot write\n", o.path);
+        cli_output_abort(&o);
+        return -1;
+    }
+    return cli_output_commit(&o);
+}
