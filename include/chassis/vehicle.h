@@ -505,6 +505,11 @@ CH_API void ch_vehicle_json(const ch_vehicle* v, ch_json* j, const char* key);
 CH_API ch_status ch_vehicle_write_text(const ch_vehicle* v, FILE* out);
 /// The vehicle-file reference (docs/vehicle-file.md), generated from the schema.
 CH_API ch_status ch_vehicle_schema_markdown(FILE* out);
+/// The same tables as JSON: {"keys": [...]}, one object per key in the order of the reference
+/// (a section's or list's keys follow it): path ("axles[].track"), kind, unit (SI, or null),
+/// symbol, need (required, default, derived, optional), default (or null), min, max (or null)
+/// with min_exclusive, max_exclusive, names (names), axes (curves and tables), meaning.
+CH_API ch_status ch_vehicle_schema_json(FILE* out);
 /// Every value as CSV, one row per value: key,value,unit,symbol,derived,assumed,source (SI;
 /// arrays one row per element, curves and maps one row per breakpoint). Returns CH_OK or CH_E_IO.
 CH_API ch_status ch_vehicle_write_csv(const ch_vehicle* v, FILE* out);

@@ -2,6 +2,7 @@
 // report, help and usage errors, exit codes.
 #include "ch_test.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -145,6 +146,52 @@ Test(commands, every_command_has_help) {
     }
 }
 
+
+// schema --json: the reference's tables for scripts, one object per row of the Markdown
+Test(commands, schema_json_gives_every_key_of_the_reference) {
+    char* md = run_ok("schema --markdown");
+    int rows = 0;
+    for (const char* p = md; (p = strstr(p, "\n| `")) != NULL; p++)
+        rows++;
+    free(md);
+    char* js = run_ok("schema --json");
+    int n = 0, track = -1, category = -1, ratios = -1;
+    char path[128], buf[128];
+    for (;; n++) {
+        snprintf(path, sizeof path, "/keys/%d/path", n);
+        if (!ch_test_json_has(js, path))
+            break;
+        ch_test_json_string(js, path, buf, sizeof buf);
+        track = strcmp(buf, "axles[].track") == 0 ? n : track;
+        category = strcmp(buf, "category") == 0 ? n : category;
+        ratios = strcmp(buf, "transmission.ratios") == 0 ? n : ratios;
+    }
+    cr_expect_gt(rows, 200);
+    cr_expect_eq(n, rows, "%d keys in the JSON, %d rows in the Markdown", n, rows);
+    cr_assert(track >= 0 && category >= 0 && ratios >= 0, "keys missing");
+    // axles[].track: a required length in [0, 4] m (docs/vehicle-file.md)
+    snprintf(path, sizeof path, "/keys/%d/", track);
+    char p2[160];
+    snprintf(p2, sizeof p2, "%sunit", path);
+    cr_expect_str_eq(ch_test_json_string(js, p2, buf, sizeof buf), "m");
+    snprintf(p2, sizeof p2, "%sneed", path);
+    cr_expect_str_eq(ch_test_json_string(js, p2, buf, sizeof buf), "required");
+    snprintf(p2, sizeof p2, "%smin", path);
+    cr_expect_eq(ch_test_json_number(js, p2), 0.0);
+    snprintf(p2, sizeof p2, "%smax", path);
+    cr_expect_eq(ch_test_json_number(js, p2), 4.0);
+    // category: an enumeration with its names and default
+    snprintf(p2, sizeof p2, "/keys/%d/names/0", category);
+    cr_expect_str_eq(ch_test_json_string(js, p2, buf, sizeof buf), "M1");
+    snprintf(p2, sizeof p2, "/keys/%d/default", category);
+    cr_expect_str_eq(ch_test_json_string(js, p2, buf, sizeof buf), "other");
+    // a list of numbers has its unit; a key without a range has null bounds
+    snprintf(p2, sizeof p2, "/keys/%d/kind", ratios);
+    cr_expect_str_eq(ch_test_json_string(js, p2, buf, sizeof buf), "list of numbers");
+    snprintf(p2, sizeof p2, "/keys/%d/max", category);
+    cr_expect(ch_test_json_has(js, p2) && isnan(ch_test_json_number(js, p2)), "null max");
+    free(js);
+}
 
 Test(commands, report_writes_a_page_with_its_figures) {
     char dir[128], args[200], path[300];
