@@ -68,6 +68,8 @@ typedef struct ch_perf_model {
     double lift_front, lift_rear; // Cz_f S, Cz_r S [m^2] of the motor unit
     ch_perf_drive drive;
     double driven_rear_share; // share of the rear group's load on driven axles
+    double front_share;       // [-] fixed share of the drive force on the front axle (all-wheel
+                              // drive with a split; NAN: the ideal distribution)
     double mu;                // [-] tire-road friction of the driven axles
     int mu_source; // 0 options, 1 the tire's mu_x, 2 the tire model's peak, 3 assumed 0.9
     // driveline (G&M 23.3, 23.10)

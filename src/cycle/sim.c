@@ -79,8 +79,10 @@ ch_status ch_cycle_sim_create(const ch_vehicle* v, const ch_cycle_opts* opts, ch
                         : engine_drives              ? s->idle + 0.25 * (s->rated_speed - s->idle)
                                                      : 0.0;
     s->cutoff_speed = isnan(opts->cutoff_speed) ? 1.1 * s->idle : opts->cutoff_speed;
-    double slope;
-    double driven = ch_perf_driven_load_static(&s->m, &slope);
+    // the static load on the driven axles (every group of them)
+    ch_perf_driven_group g[2];
+    int n_groups = ch_perf_driven_groups_static(&s->m, g);
+    double driven = g[0].c0 + (n_groups > 1 ? g[1].c0 : 0.0);
     s->regen_share = isnan(opts->regen_share) ? fmin(1.0, driven / (s->m.mass * s->m.gravity))
                                               : opts->regen_share;
     s->inertia_input = s->m.input_inertia + s->m.gearbox_inertia;

@@ -91,7 +91,13 @@ ch_status ch_handling_do_longitudinal(const ch_vehicle* v, ch_handling_result* r
         // G&M 23.1: the longitudinal load transfer
         double fz[2] = {W * b / l - m * ax * h / l, W * a / l + m * ax * h / l};
         double fx_total = m * ax, fx[2] = {0, 0};
-        if (ax > 0.0) {
+        double split = v->transmission.front_torque_share;
+        if (ax > 0.0 && n_driven == 2 && !isnan(split)) {
+            // a fixed front/rear split of the drive torque (a centre differential)
+            fx[0] = fx_total * split;
+            fx[1] = fx_total * (1.0 - split);
+        } else if (ax > 0.0) {
+            // the ideal distribution: each driven axle in proportion to its load
             double den = 0.0;
             for (int i = 0; i < 2; i++)
                 den += (n_driven ? r->axles[i].driven : 1) * fz[i];

@@ -84,15 +84,20 @@ double ch_perf_grade_power_limited(const ch_perf_model* m, int gear, double* spe
 }
 
 double ch_perf_grade_adhesion_limited(const ch_perf_model* m) {
-    // mu (c cos a + s sin a) = m g f0 cos a + m g sin a  =>  tan a = (mu c - m g f0) / (m g - mu s)
-    double s;
-    double c = ch_perf_driven_load_static(m, &s);
+    // each group of driven axles carries its share k of the drive force (23.7):
+    // mu (c cos a + s sin a) = k (m g f0 cos a + m g sin a)
+    //   =>  tan a = (mu c - k m g f0) / (k m g - mu s); the steepest grade is the smallest
+    ch_perf_driven_group g[2];
+    int n = ch_perf_driven_groups_static(m, g);
     double w = m->mass * m->gravity;
     double rolling = ch_perf_rolling(m, 0.0);
-    double den = w - m->mu * s;
-    if (den <= 0)
-        return INFINITY;
-    return (m->mu * c - rolling) / den;
+    double grade = INFINITY;
+    for (int i = 0; i < n; i++) {
+        double den = g[i].share * w - m->mu * g[i].c1;
+        if (den > 0)
+            grade = fmin(grade, (m->mu * g[i].c0 - g[i].share * rolling) / den);
+    }
+    return grade;
 }
 
 double ch_perf_start_grade(const ch_perf_model* m) {

@@ -163,6 +163,7 @@ ch_status ch_perf_model_build(const ch_vehicle* v, const ch_powertrain* pt,
                             "no driven axle");
     m->drive = front && rear ? CH_PERF_ALL : (front ? CH_PERF_FRONT : CH_PERF_REAR);
     m->driven_rear_share = u0->n_axles > 1 ? (double)rear / (u0->n_axles - 1) : 0.0;
+    m->front_share = m->drive == CH_PERF_ALL ? tr->front_torque_share : NAN;
     int mu_source = 0;
     m->mu = isnan(opts->mu) ? driven_mu(v, s0, &mu_source) : opts->mu;
     m->mu_source = isnan(opts->mu) ? mu_source : 0;
@@ -257,67 +258,62 @@ void ch_perf_axle_loads(const ch_perf_model* m, double speed, double grade, doub
         *rear = m->load_rear * c + transfer - q * m->lift_rear;
 }
 
-// the driven load as c0 + c1 a (a the acceleration), at speed and grade
-static void driven_load(const ch_perf_model* m, double speed, double grade, double* c0,
-                        double* c1) {
-    double f, r;
-    ch_perf_axle_loads(m, speed, grade, 0.0, &f, &r);
-    double dt = m->mass * m->transfer_height / m->wheelbase; // d(transfer)/da
+// The driven axles as groups that share the drive force F: group i carries share_i F on the
+// load c0_i + c1_i a (a the acceleration). With the ideal distribution (G&M 23.5) the driven
+// axles are one group that takes all of F; a fixed front/rear split makes two.
+int ch_perf_driven_groups(const ch_perf_model* m, double front, double rear, double dt,
+                          ch_perf_driven_group g[2]) {
+    ch_perf_driven_group f = {front, -dt, 1.0};
+    ch_perf_driven_group r = {m->driven_rear_share * rear, m->driven_rear_share * dt, 1.0};
     switch (m->drive) {
     case CH_PERF_FRONT:
-        *c0 = f;
-        *c1 = -dt;
-        break;
+        g[0] = f;
+        return 1;
     case CH_PERF_REAR:
-        *c0 = m->driven_rear_share * r;
-        *c1 = m->driven_rear_share * dt;
-        break;
+        g[0] = r;
+        return 1;
     default:
-        *c0 = f + m->driven_rear_share * r;
-        *c1 = (m->driven_rear_share - 1.0) * dt;
-        break;
+        if (!isnan(m->front_share)) {
+            f.share = m->front_share;
+            r.share = 1.0 - m->front_share;
+            g[0] = f;
+            g[1] = r;
+            return 2;
+        }
+        g[0] = (ch_perf_driven_group){f.c0 + r.c0, (m->driven_rear_share - 1.0) * dt, 1.0};
+        return 1;
     }
 }
 
 double ch_perf_traction_limit(const ch_perf_model* m, double speed, double grade,
                               double mass_equiv) {
-    // G&M 23.5: F = mu (c0 + c1 (F - R) / m_e), linear in F
-    double c0, c1;
-    driven_load(m, speed, grade, &c0, &c1);
+    // G&M 23.5: each group's share s F = mu (c0 + c1 (F - R) / m_e), linear in F; the drive
+    // force is the smallest of the groups' limits (a group without a share sets none)
+    double front, rear;
+    ch_perf_axle_loads(m, speed, grade, 0.0, &front, &rear);
+    double dt = m->mass * m->transfer_height / m->wheelbase; // d(transfer)/da
+    ch_perf_driven_group g[2];
+    int n = ch_perf_driven_groups(m, front, rear, dt, g);
     double r = ch_perf_resistance(m, speed, grade);
-    double k = m->mu * c1 / mass_equiv;
-    double f = k >= 1.0 ? INFINITY : m->mu * (c0 - c1 * r / mass_equiv) / (1.0 - k);
+    double f = INFINITY;
+    for (int i = 0; i < n; i++) {
+        double den = g[i].share - m->mu * g[i].c1 / mass_equiv;
+        if (den > 0.0)
+            f = fmin(f, m->mu * (g[i].c0 - g[i].c1 * r / mass_equiv) / den);
+    }
     if (m->drive == CH_PERF_REAR) {
         // the front wheels must stay on the ground (a wheelie on a motorcycle): the
         // transfer m h (g sin a + a) / l can take the whole front load and no more
-        double front;
-        ch_perf_axle_loads(m, speed, grade, 0.0, &front, NULL);
         double a_max = front * m->wheelbase / (m->mass * m->transfer_height);
         f = fmin(f, r + mass_equiv * a_max);
     }
     return f > 0 ? f : 0.0;
 }
 
-double ch_perf_driven_load_static(const ch_perf_model* m, double* slope) {
-    // driven load at V = 0 on grade alpha as c cos(alpha) + s sin(alpha) (23.7)
+int ch_perf_driven_groups_static(const ch_perf_model* m, ch_perf_driven_group g[2]) {
+    // the loads at V = 0 on grade alpha as c cos(alpha) + s sin(alpha) (23.7): c0 = c, c1 = s
     double dt = m->mass * m->transfer_height * m->gravity / m->wheelbase;
-    double c, s;
-    switch (m->drive) {
-    case CH_PERF_FRONT:
-        c = m->load_front;
-        s = -dt;
-        break;
-    case CH_PERF_REAR:
-        c = m->driven_rear_share * m->load_rear;
-        s = m->driven_rear_share * dt;
-        break;
-    default:
-        c = m->load_front + m->driven_rear_share * m->load_rear;
-        s = (m->driven_rear_share - 1.0) * dt;
-        break;
-    }
-    *slope = s;
-    return c;
+    return ch_perf_driven_groups(m, m->load_front, m->load_rear, dt, g);
 }
 
 double ch_perf_engine_speed(const ch_perf_model* m, int gear, double speed) {

@@ -11,9 +11,18 @@ int ch_perf_opts_valid(const ch_perf_opts* o);
 /// Rolling resistance on the level [N]: m g (f0 + K V^2) (less the lift when asked), or
 /// A + B V with a coast-down road load.
 double ch_perf_rolling(const ch_perf_model* m, double speed);
-/// The driven axles' load at V = 0 on grade alpha is c cos(alpha) + s sin(alpha): returns c,
-/// *slope = s.
-double ch_perf_driven_load_static(const ch_perf_model* m, double* slope);
+/// A group of driven axles sharing the drive force F: it carries share F on its load
+/// c0 + c1 x, with x the acceleration (ch_perf_driven_groups) or, at V = 0 on grade alpha,
+/// the load c0 cos(alpha) + c1 sin(alpha) (ch_perf_driven_groups_static).
+typedef struct ch_perf_driven_group {
+    double c0, c1, share;
+} ch_perf_driven_group;
+/// The groups at axle loads front, rear [N] with d(transfer)/dx = dt: one (the driven axles
+/// with the ideal distribution) or two (a fixed front/rear split). Returns their number.
+int ch_perf_driven_groups(const ch_perf_model* m, double front, double rear, double dt,
+                          ch_perf_driven_group g[2]);
+/// The groups at V = 0 on a grade (c0 the level load, c1 the grade term). Returns their number.
+int ch_perf_driven_groups_static(const ch_perf_model* m, ch_perf_driven_group g[2]);
 
 /// The level-road speed where the power needed equals power [W] (Brent). CH_OK or
 /// CH_E_NO_SOLUTION.

@@ -40,6 +40,13 @@ static void inputs_json(const ch_perf_result* r, ch_json* j) {
     ch_json_number(j, "final_ratio", m->final_drive);
     ch_json_number(j, "gravity_m_per_s2", m->gravity);
     ch_json_number(j, "mu", m->mu);
+    ch_json_string(j, "driven",
+                   m->drive == CH_PERF_ALL ? "all"
+                                           : (m->drive == CH_PERF_FRONT ? "front" : "rear"));
+    if (isnan(m->front_share))
+        ch_json_null(j, "front_torque_share");
+    else
+        ch_json_number(j, "front_torque_share", m->front_share);
     ch_json_bool(j, "road_load_given", m->road_load);
     ch_json_object_begin(j, "road_load");
     ch_json_number(j, "A_N", m->A);
@@ -255,8 +262,15 @@ ch_status ch_perf_write_text(const ch_perf_result* r, FILE* out) {
             m->laden ? "laden" : "unladen", m->mass, drive_name(r->drive_kind));
     fprintf(out, "Road load  A = %.1f N, B = %.3f N s/m, C = %.4f N s^2/m^2%s; mu = %.2f\n", m->A,
             m->B, m->C, m->road_load ? " (coast-down)" : "", m->mu);
-    fprintf(out, "Drive      %.1f kW at %.0f rpm, %.0f N m at %.0f rpm\n\n", r->max_power / 1e3,
+    fprintf(out, "Drive      %.1f kW at %.0f rpm, %.0f N m at %.0f rpm\n", r->max_power / 1e3,
             RPM(r->max_power_speed), r->max_torque, RPM(r->max_torque_speed));
+    if (m->drive != CH_PERF_ALL)
+        fprintf(out, "Driven     %s axle\n\n", m->drive == CH_PERF_FRONT ? "front" : "rear");
+    else if (isnan(m->front_share))
+        fprintf(out, "Driven     all axles, each in proportion to its load (ideal)\n\n");
+    else
+        fprintf(out, "Driven     all axles, %.0f %% of the torque to the front\n\n",
+                100.0 * m->front_share);
     if (isfinite(r->max_speed))
         fprintf(out, "Maximum speed %.1f km/h in gear %d (%s)\n", KMH(r->max_speed),
                 r->max_speed_gear + 1, gearing_name(r->gearing));

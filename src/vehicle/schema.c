@@ -415,6 +415,11 @@ static const ch_field transmission_fields[] = {
           "driveline efficiency per gear", OPTIONAL, GT(0), LE(1)),
     NUM(ch_transmission, final_drive, "final_drive", CH_DIM_NONE, "tau_f", "final-drive ratio (up to 200 for hub reductions such as harmonic drives)", REQ, GT(0), LE(200)),
     NAMES(ch_transmission, driven_axles, n_driven, "driven_axles", "names of the driven axles", REQ),
+    NUM(ch_transmission, front_torque_share, "front_torque_share", CH_DIM_NONE, "",
+        "share of the drive torque that goes to the front axle, the rest to the driven rear "
+        "axles, for an all-wheel drive with a fixed split (a centre differential); absent: the "
+        "ideal distribution, each axle driven in proportion to its load",
+        OPTIONAL, GE(0), LE(1)),
     NUM(ch_transmission, inertia, "inertia", CH_DIM_INERTIA, "Jt",
         "gearbox moment of inertia referred to its input shaft", DEF(0), GE(0), LE(100)),
     NUM(ch_transmission, shift_time, "shift_time", CH_DIM_TIME, "",

@@ -407,6 +407,16 @@ static ch_status check_drive(ch_vehicle* v, ch_error* err) {
         }
         v->units[0].axles[idx].driven = 1;
     }
+    if (!isnan(t->front_torque_share)) {
+        int rear = 0;
+        for (int i = 1; i < v->units[0].n_axles; i++)
+            rear += v->units[0].axles[i].driven;
+        if (!v->units[0].axles[0].driven || !rear)
+            return ch_vehicle_fail(v, err, "transmission.front_torque_share",
+                                   "splits the torque between a driven front axle and driven rear "
+                                   "axles; driven_axles names only %s",
+                                   rear ? "rear axles" : "the front axle");
+    }
     if (v->engine.present) {
         double tmax = 0;
         for (int i = 0; i < v->engine.full_load.n; i++)

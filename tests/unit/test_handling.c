@@ -351,6 +351,44 @@ Test(handling, longitudinal_forces_shift_the_loads) {
     ch_vehicle_free(v);
 }
 
+// a fixed torque split gives each axle its share of the drive force; the ideal distribution
+// gives it in proportion to the load; more of it on the front axle lowers the front stiffness
+// (combined slip of the MF 6.1 tire) and adds understeer
+Test(handling, longitudinal_forces_follow_the_torque_split) {
+    const char* ideal[] = {"transmission.driven_axles=[front, rear]"};
+    const char* rear_only[] = {"transmission.driven_axles=[front, rear]",
+                               "transmission.front_torque_share=0"};
+    const char* front_heavy[] = {"transmission.driven_axles=[front, rear]",
+                                 "transmission.front_torque_share=0.8"};
+    ch_vehicle* vi = load("handling/mf61-car.yaml", ideal, 1);
+    ch_vehicle* v0 = load("handling/mf61-car.yaml", rear_only, 2);
+    ch_vehicle* v8 = load("handling/mf61-car.yaml", front_heavy, 2);
+    ch_vehicle* vr = load("handling/mf61-car.yaml", NULL, 0);
+    ch_handling_result *ri = analyze(vi, NULL), *r0 = analyze(v0, NULL), *r8 = analyze(v8, NULL),
+                       *rr = analyze(vr, NULL);
+    int k = ri->n_ax - 1;
+    double ax = ri->ax[k], m = ri->mt.mass;
+    cr_assert_gt(ax, 0.0);
+    double fz0 = ri->ax_fz[k][0], fz1 = ri->ax_fz[k][1];
+    CH_EXPECT_REL(ri->ax_fx[k][0], m * ax * fz0 / (fz0 + fz1), 1e-12, "ideal: by load, front");
+    CH_EXPECT_REL(ri->ax_fx[k][1], m * ax * fz1 / (fz0 + fz1), 1e-12, "ideal: by load, rear");
+    CH_EXPECT_REL(r8->ax_fx[k][0], 0.8 * m * ax, 1e-12, "80 %% front");
+    CH_EXPECT_REL(r8->ax_fx[k][1], 0.2 * m * ax, 1e-12, "20 %% rear");
+    // all of it to the rear is the rear-wheel-drive car
+    cr_expect_eq(r0->ax_fx[k][0], 0.0);
+    CH_EXPECT_REL(r0->ax_k[k], rr->ax_k[k], 1e-12, "share 0 = rear-wheel drive");
+    cr_expect_gt(r8->ax_k[k], ri->ax_k[k], "front-heavy split: more understeer than the ideal");
+    cr_expect_gt(ri->ax_k[k], r0->ax_k[k], "ideal: more understeer than all to the rear");
+    ch_handling_result_free(ri);
+    ch_handling_result_free(r0);
+    ch_handling_result_free(r8);
+    ch_handling_result_free(rr);
+    ch_vehicle_free(vi);
+    ch_vehicle_free(v0);
+    ch_vehicle_free(v8);
+    ch_vehicle_free(vr);
+}
+
 Test(handling, ackermann_angles) {
     double in, out;
     ch_error err;

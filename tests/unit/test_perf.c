@@ -178,6 +178,66 @@ Test(perf, axle_loads_and_traction_limit) {
     drop(&f);
 }
 
+// All-wheel drive with a fixed split k of the drive force to the front (a centre differential):
+// each axle must carry its share, k F <= mu Fz1 and (1 - k) F <= mu Fz2, so the smaller of
+// the two limits holds. Flat-torque car: m = 1000 kg, a = 1.2, b = 1.3, h = 0.5, l = 2.5 m.
+Test(perf, fixed_torque_split_limits_each_axle) {
+    const char* sets[] = {"transmission.driven_axles=[front, rear]",
+                          "transmission.front_torque_share=0.3"};
+    fixture f = make("flat-torque.yaml", sets, 2, 0.9);
+    double mu = 0.9, k = 0.3, W = 1000 * G, f0 = 0.01, dt = 0.5 / 2.5;
+    // adhesion grade (23.7), per axle: mu (c cos a + s sin a) = k_i W (f0 cos a + sin a)
+    double front = (mu * 1.3 / 2.5 - k * f0) / (k + mu * dt);
+    double rear = (mu * 1.2 / 2.5 - (1 - k) * f0) / ((1 - k) - mu * dt);
+    CH_EXPECT_REL(ch_perf_grade_adhesion_limited(&f.m), fmin(front, rear), 1e-12, "grade");
+    cr_expect_lt(rear, front, "with 30 %% to the front the rear axle saturates first");
+    // traction limit at 10 m/s on the level with m_e = m: (1 - k) F = mu (W2 + m h (F - R) / (m l))
+    double R = ch_perf_resistance(&f.m, 10, 0);
+    double w1 = W * 1.3 / 2.5, w2 = W * 1.2 / 2.5;
+    double f_rear = mu * (w2 - dt * R) / ((1 - k) - mu * dt);
+    double f_front = mu * (w1 + dt * R) / (k + mu * dt);
+    CH_EXPECT_REL(ch_perf_traction_limit(&f.m, 10, 0, 1000), fmin(f_front, f_rear), 1e-12,
+                  "traction limit");
+    drop(&f);
+    // the ideal distribution gives more than any fixed split, and a split equal to the ideal
+    // one at the limit (the load share there) gives the same force
+    const char* ideal_sets[] = {"transmission.driven_axles=[front, rear]"};
+    fixture w = make("flat-torque.yaml", ideal_sets, 1, 0.9);
+    double f_ideal = ch_perf_traction_limit(&w.m, 10, 0, 1000);
+    CH_EXPECT_REL(f_ideal, mu * (w1 + w2), 1e-12, "ideal: mu W");
+    cr_expect_gt(f_ideal, fmin(f_front, f_rear));
+    double a_lim = (f_ideal - R) / 1000, fz1 = w1 - 1000 * a_lim * dt;
+    char share[64];
+    snprintf(share, sizeof share, "transmission.front_torque_share=%.17g", fz1 / (w1 + w2));
+    const char* matched[] = {"transmission.driven_axles=[front, rear]", share};
+    fixture s = make("flat-torque.yaml", matched, 2, 0.9);
+    CH_EXPECT_REL(ch_perf_traction_limit(&s.m, 10, 0, 1000), f_ideal, 1e-12, "matched split");
+    drop(&s);
+    drop(&w);
+    // all the torque to one axle is that axle's drive: the rear one's limit (with the front
+    // wheels kept on the ground), the front one's
+    const char* all_rear[] = {"transmission.driven_axles=[front, rear]",
+                              "transmission.front_torque_share=0"};
+    const char* all_front[] = {"transmission.driven_axles=[front, rear]",
+                               "transmission.front_torque_share=1"};
+    const char* only_front[] = {"transmission.driven_axles=[front]"};
+    fixture r0 = make("flat-torque.yaml", all_rear, 2, 0.9), rd = make("flat-torque.yaml", NULL, 0, 0.9);
+    fixture f1 = make("flat-torque.yaml", all_front, 2, 0.9);
+    fixture fd = make("flat-torque.yaml", only_front, 1, 0.9);
+    for (double v = 0; v <= 40; v += 10) {
+        CH_EXPECT_REL(ch_perf_traction_limit(&r0.m, v, 0.1, 1100),
+                      ch_perf_traction_limit(&rd.m, v, 0.1, 1100), 1e-12, "share 0 = rear drive");
+        CH_EXPECT_REL(ch_perf_traction_limit(&f1.m, v, 0.1, 1100),
+                      ch_perf_traction_limit(&fd.m, v, 0.1, 1100), 1e-12, "share 1 = front drive");
+    }
+    CH_EXPECT_REL(ch_perf_grade_adhesion_limited(&f1.m), ch_perf_grade_adhesion_limited(&fd.m),
+                  1e-12, "grade, share 1 = front drive");
+    drop(&r0);
+    drop(&rd);
+    drop(&f1);
+    drop(&fd);
+}
+
 Test(perf, takeoff_energy_is_half_the_engine_work) {
     // no resistance, flat torque, no inertia on the engine side: the clutch transmits 200 N m
     // while the engine turns at 1000 rpm; a = eta T k / m, lock-up at V = w0 / k after
