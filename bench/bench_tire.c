@@ -171,13 +171,13 @@ int main(int argc, char** argv) {
         const char *name, *label;
         double (*fn)(void);
         double target;
-    } runs[] = {{"pure-scalar", "pure slip Fy      scalar ", pure_scalar, 40},
-                {"pure-latency", "pure slip Fy      latency", pure_latency, 0},
-                {"pure-sweep", "pure slip Fy      sweep  ", pure_sweep, 40},
-                {"pure-batch", "pure slip Fy      batched", pure_batch, 10},
-                {"comb-scalar", "combined Fx Fy Mz scalar ", comb_scalar, 300},
+    } runs[] = {{"pure-scalar", "pure slip Fy scalar, a new load per call", pure_scalar, 40},
+                {"pure-latency", "pure slip Fy latency, a new load per call", pure_latency, 0},
+                {"pure-sweep", "pure slip Fy scalar, at a prepared load", pure_sweep, 40},
+                {"pure-batch", "pure slip Fy batched", pure_batch, 10},
+                {"comb-scalar", "combined Fx Fy Mz scalar", comb_scalar, 300},
                 {"comb-batch", "combined Fx Fy Mz batched", comb_batch, 100},
-                {"full-scalar", "all outputs       scalar ", full_scalar, 0}};
+                {"full-scalar", "all outputs scalar", full_scalar, 0}};
     printf("tire benchmark, %s (%s), ns per evaluation, one core, best and median of %d\n", path,
            ch_tire_kind_name(tire.kind), trials);
     for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
         for (int j = 0; j < trials; j++)
             t[j] = runs[k].fn();
         qsort(t, (size_t)trials, sizeof t[0], cmp);
-        printf("  %s %8.1f ns  (median %6.1f)", runs[k].label, t[0], t[trials / 2]);
+        printf("  %-41s %8.1f ns  (median %6.1f)", runs[k].label, t[0], t[trials / 2]);
         if (runs[k].target > 0)
             printf("   target %g", runs[k].target);
         printf("\n");
