@@ -1,7 +1,8 @@
 // Physical invariants of the performance and cycle analyses: the energy at the wheels over a
 // cycle that starts and ends at rest is the road-load integral; a lossless electric drive
 // takes from its battery exactly the energy at the wheels; phases add up; adhesion grades do
-// not depend on gravity; more grade, less speed; low gravity and no air work everywhere.
+// not depend on gravity; no torque split beats the ideal distribution; more grade, less speed;
+// low gravity and no air work everywhere.
 #include "ch_test.h"
 
 #include <math.h>
@@ -138,6 +139,52 @@ Test(perf_invariants, charge_sustaining_correction_has_the_sign_of_the_charge) {
         ch_cycle_result_free(r);
     }
     ch_vehicle_free(v);
+}
+
+// no fixed torque split beats the ideal distribution: at every speed, grade and share the
+// traction limit and the adhesion grade of a split are at most the ideal ones, and the best
+// split of a scan comes within its step of them (the two all-wheel-drive built-in vehicles)
+Test(perf_invariants, no_torque_split_beats_the_ideal_distribution) {
+    const char* names[] = {"sports-car-b", "lunar-rover"};
+    for (int i = 0; i < 2; i++) {
+        ch_vehicle* v = load(names[i], NULL, 0);
+        ch_powertrain* pt;
+        ch_error err;
+        CH_ASSERT_OK(ch_powertrain_create(v, &pt, &err), &err);
+        ch_perf_opts o = ch_perf_opts_default();
+        ch_perf_model ideal, split;
+        CH_ASSERT_OK(ch_perf_model_build(v, pt, &o, &ideal, &err), &err);
+        cr_assert_eq(ideal.drive, CH_PERF_ALL, "%s drives all wheels", names[i]);
+        double g_ideal = ch_perf_grade_adhesion_limited(&ideal), g_best = 0.0;
+        double speeds[] = {0.0, 10.0, 30.0}, grades[] = {0.0, 0.2};
+        double f_best[3][2] = {{0}}, f_ideal[3][2];
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 2; b++)
+                f_ideal[a][b] = ch_perf_traction_limit(&ideal, speeds[a], grades[b], ideal.mass);
+        for (int k = 0; k <= 200; k++) {
+            split = ideal;
+            split.front_share = k / 200.0;
+            double g = ch_perf_grade_adhesion_limited(&split);
+            cr_expect(g <= g_ideal * (1 + 1e-12), "%s, share %g: grade %g above the ideal %g",
+                      names[i], split.front_share, g, g_ideal);
+            g_best = fmax(g_best, g);
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 2; b++) {
+                    double f = ch_perf_traction_limit(&split, speeds[a], grades[b], ideal.mass);
+                    cr_expect(f <= f_ideal[a][b] * (1 + 1e-12), "%s, share %g: force %g > %g",
+                              names[i], split.front_share, f, f_ideal[a][b]);
+                    f_best[a][b] = fmax(f_best[a][b], f);
+                }
+        }
+        // the limit is the smaller of mu Fz1 / k and mu Fz2 / (1 - k): within half a step (0.0025)
+        // of the matching share it is below the ideal by at most 0.0025 / k, under 1 %
+        CH_EXPECT_REL(g_best, g_ideal, 0.01, names[i]);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 2; b++)
+                CH_EXPECT_REL(f_best[a][b], f_ideal[a][b], 0.01, names[i]);
+        ch_powertrain_free(pt);
+        ch_vehicle_free(v);
+    }
 }
 
 Test(perf_invariants, adhesion_grade_does_not_depend_on_gravity) {
