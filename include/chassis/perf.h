@@ -68,8 +68,6 @@ typedef struct ch_perf_model {
     double lift_front, lift_rear; // Cz_f S, Cz_r S [m^2] of the motor unit
     ch_perf_drive drive;
     double driven_rear_share; // share of the rear group's load on driven axles
-    double front_share;       // [-] fixed share of the drive force on the front axle (all-wheel
-                              // drive with a split; NAN: the ideal distribution)
     double mu;                // [-] tire-road friction of the driven axles
     int mu_source; // 0 options, 1 the tire's mu_x, 2 the tire model's peak, 3 assumed 0.9
     // driveline (G&M 23.3, 23.10)
@@ -86,6 +84,11 @@ typedef struct ch_perf_model {
     double drive_lo, drive_hi;       // [rad/s] speed range of the gearbox input
     double shift_time;               // [s] torque interruption of a gear shift
     double clutch_max_torque;        // [N m]
+    // all-wheel drive with a fixed split of the torque (a centre differential)
+    double front_share;       // [-] of the drive force on the front axle (NAN: the ideal
+                              // distribution, each driven axle by its load)
+    double mu_front, mu_rear; // [-] friction of the front axle and of the driven rear axles
+                              // (with a split each axle is limited by its own; else = mu)
 } ch_perf_model;
 
 /// Options of the analysis. Take them from ch_perf_opts_default() and change fields.

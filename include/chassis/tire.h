@@ -215,7 +215,8 @@ typedef struct ch_tire_fy_load {
 } ch_tire_fy_load;
 
 /// Prepare the pure lateral force of t at in->fz, in->gamma, in->p with in->ignore_limits
-/// (in->alpha, in->kappa, in->vx are not used). No allocation; t must stay unchanged while s
+/// (in->alpha and in->vx are not used; in->kappa only as ch_tire_eval_fy_pure uses it: a
+/// non-finite value gives 0). No allocation; t must stay unchanged while s
 /// is used. Any kind: for the book's kinds s keeps the input only. Nullable: t, in (then every
 /// ch_tire_fy_at_load gives 0).
 CH_API void ch_tire_fy_load_prepare(const ch_tire* t, const ch_tire_input* in, ch_tire_fy_load* s);

@@ -287,11 +287,11 @@ typedef struct ch_transmission {
     double final_drive;                // tau_f [-]
     int n_driven;
     char driven_axles[CH_MAX_AXLES][CH_NAME_LEN]; // names of the driven axles of units[0]
-    double front_torque_share;         // [-] of the drive torque to the front axle when front
-                                       // and rear axles drive (NAN: the ideal distribution)
     double inertia;                    // Jt [kg m^2] gearbox, referred to its input shaft
     double shift_time;                 // [s] torque interruption during a shift
     double clutch_max_torque;          // [N m] (NAN: 1.3 x engine max torque)
+    double front_torque_share;         // [-] of the drive torque to the front axle when front
+                                       // and rear axles drive (NAN: the ideal distribution)
 } ch_transmission;
 
 typedef enum ch_valve_kind {

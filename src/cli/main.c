@@ -13,7 +13,7 @@ static const cli_command commands[] = {
     {"handling", cli_handling, "handling: understeer, stability, transients, limits (ch. 25)"},
     {"ride", cli_ride, "ride comfort (ch. 26): modes, ISO 2631 comfort, travel, tire load"},
     {"report", cli_report, "everything, as an HTML report with plots"},
-    {"schema", cli_schema, "the vehicle-file reference (Markdown)"},
+    {"schema", cli_schema, "the vehicle-file reference (Markdown or JSON)"},
 };
 
 static void usage(FILE* out) {

@@ -93,9 +93,9 @@ double ch_perf_grade_adhesion_limited(const ch_perf_model* m) {
     double rolling = ch_perf_rolling(m, 0.0);
     double grade = INFINITY;
     for (int i = 0; i < n; i++) {
-        double den = g[i].share * w - m->mu * g[i].c1;
+        double den = g[i].share * w - g[i].mu * g[i].c1;
         if (den > 0)
-            grade = fmin(grade, (m->mu * g[i].c0 - g[i].share * rolling) / den);
+            grade = fmin(grade, (g[i].mu * g[i].c0 - g[i].share * rolling) / den);
     }
     return grade;
 }

@@ -41,12 +41,14 @@ static int wheels_on(const ch_axle* ax) {
     return ax->twin ? 4 : 2;
 }
 
-// the friction of the driven tires: the file's mu_x, else the model's peak at the static load
-static double driven_mu(const ch_vehicle* v, const ch_mass_state* st, int* source) {
+// the friction of the driven tires of axles first..last-1: the file's mu_x, else the model's
+// peak at the static load; the lowest of them
+static double driven_mu(const ch_vehicle* v, const ch_mass_state* st, int first, int last,
+                        int* source) {
     double mu = INFINITY;
     *source = 1;
     const ch_unit* u = &v->units[0];
-    for (int i = 0; i < u->n_axles; i++) {
+    for (int i = first; i < last; i++) {
         const ch_axle* ax = &u->axles[i];
         if (!ax->driven)
             continue;
@@ -164,9 +166,14 @@ ch_status ch_perf_model_build(const ch_vehicle* v, const ch_powertrain* pt,
     m->drive = front && rear ? CH_PERF_ALL : (front ? CH_PERF_FRONT : CH_PERF_REAR);
     m->driven_rear_share = u0->n_axles > 1 ? (double)rear / (u0->n_axles - 1) : 0.0;
     m->front_share = m->drive == CH_PERF_ALL ? tr->front_torque_share : NAN;
-    int mu_source = 0;
-    m->mu = isnan(opts->mu) ? driven_mu(v, s0, &mu_source) : opts->mu;
+    int mu_source = 0, unused;
+    m->mu = isnan(opts->mu) ? driven_mu(v, s0, 0, u0->n_axles, &mu_source) : opts->mu;
     m->mu_source = isnan(opts->mu) ? mu_source : 0;
+    m->mu_front = m->mu_rear = m->mu;
+    if (m->drive == CH_PERF_ALL && isnan(opts->mu)) {
+        m->mu_front = driven_mu(v, s0, 0, 1, &unused);
+        m->mu_rear = driven_mu(v, s0, 1, u0->n_axles, &unused);
+    }
 
     // driveline
     m->n_gears = tr->n_gears;
@@ -263,8 +270,8 @@ void ch_perf_axle_loads(const ch_perf_model* m, double speed, double grade, doub
 // axles are one group that takes all of F; a fixed front/rear split makes two.
 int ch_perf_driven_groups(const ch_perf_model* m, double front, double rear, double dt,
                           ch_perf_driven_group g[2]) {
-    ch_perf_driven_group f = {front, -dt, 1.0};
-    ch_perf_driven_group r = {m->driven_rear_share * rear, m->driven_rear_share * dt, 1.0};
+    ch_perf_driven_group f = {front, -dt, 1.0, m->mu};
+    ch_perf_driven_group r = {m->driven_rear_share * rear, m->driven_rear_share * dt, 1.0, m->mu};
     switch (m->drive) {
     case CH_PERF_FRONT:
         g[0] = f;
@@ -276,19 +283,27 @@ int ch_perf_driven_groups(const ch_perf_model* m, double front, double rear, dou
         if (!isnan(m->front_share)) {
             f.share = m->front_share;
             r.share = 1.0 - m->front_share;
+            f.mu = m->mu_front;
+            r.mu = m->mu_rear;
             g[0] = f;
             g[1] = r;
             return 2;
         }
-        g[0] = (ch_perf_driven_group){f.c0 + r.c0, (m->driven_rear_share - 1.0) * dt, 1.0};
+        if (m->mu_front != m->mu_rear) {
+            // each axle at its own friction: mu1 Fz1 + mu2 Fz2 as one load of friction 1
+            g[0] = (ch_perf_driven_group){m->mu_front * f.c0 + m->mu_rear * r.c0,
+                                          m->mu_front * f.c1 + m->mu_rear * r.c1, 1.0, 1.0};
+            return 1;
+        }
+        g[0] = (ch_perf_driven_group){f.c0 + r.c0, (m->driven_rear_share - 1.0) * dt, 1.0, m->mu};
         return 1;
     }
 }
 
 double ch_perf_traction_limit(const ch_perf_model* m, double speed, double grade,
                               double mass_equiv) {
-    // G&M 23.5: each group's share s F = mu (c0 + c1 (F - R) / m_e), linear in F; the drive
-    // force is the smallest of the groups' limits (a group without a share sets none)
+    // G&M 23.5: each group's share s F = mu (c0 + c1 (F - R) / m_e), linear in F, with the
+    // group's friction; the drive force is the smallest of the groups' limits
     double front, rear;
     ch_perf_axle_loads(m, speed, grade, 0.0, &front, &rear);
     double dt = m->mass * m->transfer_height / m->wheelbase; // d(transfer)/da
@@ -297,9 +312,9 @@ double ch_perf_traction_limit(const ch_perf_model* m, double speed, double grade
     double r = ch_perf_resistance(m, speed, grade);
     double f = INFINITY;
     for (int i = 0; i < n; i++) {
-        double den = g[i].share - m->mu * g[i].c1 / mass_equiv;
+        double den = g[i].share - g[i].mu * g[i].c1 / mass_equiv;
         if (den > 0.0)
-            f = fmin(f, m->mu * (g[i].c0 - g[i].c1 * r / mass_equiv) / den);
+            f = fmin(f, g[i].mu * (g[i].c0 - g[i].c1 * r / mass_equiv) / den);
     }
     if (m->drive == CH_PERF_REAR) {
         // the front wheels must stay on the ground (a wheelie on a motorcycle): the

@@ -13,9 +13,9 @@ int ch_perf_opts_valid(const ch_perf_opts* o);
 double ch_perf_rolling(const ch_perf_model* m, double speed);
 /// A group of driven axles sharing the drive force F: it carries share F on its load
 /// c0 + c1 x, with x the acceleration (ch_perf_driven_groups) or, at V = 0 on grade alpha,
-/// the load c0 cos(alpha) + c1 sin(alpha) (ch_perf_driven_groups_static).
+/// the load c0 cos(alpha) + c1 sin(alpha) (ch_perf_driven_groups_static), with friction mu.
 typedef struct ch_perf_driven_group {
-    double c0, c1, share;
+    double c0, c1, share, mu;
 } ch_perf_driven_group;
 /// The groups at axle loads front, rear [N] with d(transfer)/dx = dt: one (the driven axles
 /// with the ideal distribution) or two (a fixed front/rear split). Returns their number.

@@ -47,6 +47,8 @@ static void inputs_json(const ch_perf_result* r, ch_json* j) {
         ch_json_null(j, "front_torque_share");
     else
         ch_json_number(j, "front_torque_share", m->front_share);
+    ch_json_number(j, "mu_front", m->mu_front);
+    ch_json_number(j, "mu_rear", m->mu_rear);
     ch_json_bool(j, "road_load_given", m->road_load);
     ch_json_object_begin(j, "road_load");
     ch_json_number(j, "A_N", m->A);
@@ -267,10 +269,14 @@ ch_status ch_perf_write_text(const ch_perf_result* r, FILE* out) {
     if (m->drive != CH_PERF_ALL)
         fprintf(out, "Driven     %s axle\n\n", m->drive == CH_PERF_FRONT ? "front" : "rear");
     else if (isnan(m->front_share))
-        fprintf(out, "Driven     all axles, each in proportion to its load (ideal)\n\n");
+        fprintf(out, "Driven     all axles, each in proportion to its load (ideal)");
     else
-        fprintf(out, "Driven     all axles, %.0f %% of the torque to the front\n\n",
+        fprintf(out, "Driven     all axles, %.0f %% of the torque to the front",
                 100.0 * m->front_share);
+    if (m->drive == CH_PERF_ALL && m->mu_front != m->mu_rear)
+        fprintf(out, "; mu %.2f front, %.2f rear", m->mu_front, m->mu_rear);
+    if (m->drive == CH_PERF_ALL)
+        fprintf(out, "\n\n");
     if (isfinite(r->max_speed))
         fprintf(out, "Maximum speed %.1f km/h in gear %d (%s)\n", KMH(r->max_speed),
                 r->max_speed_gear + 1, gearing_name(r->gearing));

@@ -1,6 +1,7 @@
 // The schema as documentation: the vehicle-file reference in Markdown (docs/vehicle-file.md),
 // the same tables as JSON for scripts and tools, and the keys as a fuzzing dictionary.
 #include "chassis/json.h"
+#include "chassis/tire.h"
 #include "vehicle/schema.h"
 
 #include <stdio.h>
@@ -238,6 +239,11 @@ static void json_schema(ch_json* j, const ch_schema* s, const char* prefix) {
             ch_json_array_begin(j, "names");
             for (int k = 0; f->names[k]; k++)
                 ch_json_string(j, NULL, f->names[k]);
+            ch_json_array_end(j);
+        } else if (f->kind == CH_F_TIRE_MODEL) {
+            ch_json_array_begin(j, "names");
+            for (int k = CH_TIRE_NONE + 1; k < CH_TIRE_KIND_COUNT; k++)
+                ch_json_string(j, NULL, ch_tire_kind_name((ch_tire_kind)k));
             ch_json_array_end(j);
         }
         if (f->kind == CH_F_CURVE || f->kind == CH_F_MAP) {

@@ -221,7 +221,8 @@ Test(perf, fixed_torque_split_limits_each_axle) {
     const char* all_front[] = {"transmission.driven_axles=[front, rear]",
                                "transmission.front_torque_share=1"};
     const char* only_front[] = {"transmission.driven_axles=[front]"};
-    fixture r0 = make("flat-torque.yaml", all_rear, 2, 0.9), rd = make("flat-torque.yaml", NULL, 0, 0.9);
+    fixture r0 = make("flat-torque.yaml", all_rear, 2, 0.9),
+            rd = make("flat-torque.yaml", NULL, 0, 0.9);
     fixture f1 = make("flat-torque.yaml", all_front, 2, 0.9);
     fixture fd = make("flat-torque.yaml", only_front, 1, 0.9);
     for (double v = 0; v <= 40; v += 10) {
@@ -236,6 +237,72 @@ Test(perf, fixed_torque_split_limits_each_axle) {
     drop(&rd);
     drop(&f1);
     drop(&fd);
+}
+
+// with a split each axle is limited by its own tires' friction: all the torque to the rear of
+// sports car (b) is its rear-drive traction (the front tires, of lower friction, drive nothing)
+Test(perf, torque_split_uses_each_axles_friction) {
+    const char* rear0[] = {"transmission.front_torque_share=0"};
+    const char* rear_only[] = {"transmission.driven_axles=[rear]"};
+    const char* front1[] = {"transmission.front_torque_share=1"};
+    const char* front_only[] = {"transmission.driven_axles=[front]"};
+    ch_vehicle *v0, *vr, *v1, *vf;
+    ch_error err;
+    CH_ASSERT_OK(ch_vehicle_load("sports-car-b", rear0, 1, &v0, &err), &err);
+    CH_ASSERT_OK(ch_vehicle_load("sports-car-b", rear_only, 1, &vr, &err), &err);
+    CH_ASSERT_OK(ch_vehicle_load("sports-car-b", front1, 1, &v1, &err), &err);
+    CH_ASSERT_OK(ch_vehicle_load("sports-car-b", front_only, 1, &vf, &err), &err);
+    ch_powertrain *p0, *pr, *p1, *pf;
+    CH_ASSERT_OK(ch_powertrain_create(v0, &p0, &err), &err);
+    CH_ASSERT_OK(ch_powertrain_create(vr, &pr, &err), &err);
+    CH_ASSERT_OK(ch_powertrain_create(v1, &p1, &err), &err);
+    CH_ASSERT_OK(ch_powertrain_create(vf, &pf, &err), &err);
+    ch_perf_opts o = ch_perf_opts_default();
+    ch_perf_model m0, mr, m1, mf;
+    CH_ASSERT_OK(ch_perf_model_build(v0, p0, &o, &m0, &err), &err);
+    CH_ASSERT_OK(ch_perf_model_build(vr, pr, &o, &mr, &err), &err);
+    CH_ASSERT_OK(ch_perf_model_build(v1, p1, &o, &m1, &err), &err);
+    CH_ASSERT_OK(ch_perf_model_build(vf, pf, &o, &mf, &err), &err);
+    cr_assert_neq(mr.mu, mf.mu, "the axles' tires differ in friction");
+    CH_EXPECT_REL(m0.mu_rear, mr.mu, 1e-15, "rear axle's friction");
+    CH_EXPECT_REL(m1.mu_front, mf.mu, 1e-15, "front axle's friction");
+    CH_EXPECT_REL(m0.mu, fmin(mr.mu, mf.mu), 1e-15, "mu: the lower of the two");
+    for (double v = 0; v <= 40; v += 20) {
+        CH_EXPECT_REL(ch_perf_traction_limit(&m0, v, 0.1, 2000),
+                      ch_perf_traction_limit(&mr, v, 0.1, 2000), 1e-12, "share 0 = rear drive");
+        CH_EXPECT_REL(ch_perf_traction_limit(&m1, v, 0.1, 2000),
+                      ch_perf_traction_limit(&mf, v, 0.1, 2000), 1e-12, "share 1 = front drive");
+    }
+    CH_EXPECT_REL(ch_perf_grade_adhesion_limited(&m0), ch_perf_grade_adhesion_limited(&mr), 1e-12,
+                  "grade, share 0");
+    CH_EXPECT_REL(ch_perf_grade_adhesion_limited(&m1), ch_perf_grade_adhesion_limited(&mf), 1e-12,
+                  "grade, share 1");
+    ch_powertrain_free(p0);
+    ch_powertrain_free(pr);
+    ch_powertrain_free(p1);
+    ch_powertrain_free(pf);
+    ch_vehicle_free(v0);
+    ch_vehicle_free(vr);
+    ch_vehicle_free(v1);
+    ch_vehicle_free(vf);
+}
+
+// the ideal distribution with different tires front and rear: each axle at its own friction,
+// tan a = ((mu1 b + mu2 a) / l - f0) / (1 - (mu2 - mu1) h / l), F = mu1 Fz1 + mu2 Fz2
+Test(perf, ideal_distribution_uses_each_axles_friction) {
+    const char* sets[] = {"transmission.driven_axles=[front, rear]", "axles[0].tire.mu_x=0.8",
+                          "axles[1].tire.mu_x=1.1"};
+    fixture f = make("flat-torque.yaml", sets, 3, NAN);
+    CH_EXPECT_REL(f.m.mu, 0.8, 1e-15, "mu: the lower");
+    CH_EXPECT_REL(ch_perf_grade_adhesion_limited(&f.m),
+                  ((0.8 * 1.3 + 1.1 * 1.2) / 2.5 - 0.01) / (1 - (1.1 - 0.8) * 0.5 / 2.5), 1e-12,
+                  "grade");
+    // traction at 10 m/s, m_e = m: F = mu1 (W1 - m h a / l) + mu2 (W2 + m h a / l), a = (F - R) / m
+    double R = ch_perf_resistance(&f.m, 10, 0), W = 1000 * G, k = 0.5 / 2.5;
+    double c0 = 0.8 * W * 1.3 / 2.5 + 1.1 * W * 1.2 / 2.5, c1 = (1.1 - 0.8) * k;
+    CH_EXPECT_REL(ch_perf_traction_limit(&f.m, 10, 0, 1000), (c0 - c1 * R) / (1 - c1), 1e-12,
+                  "traction");
+    drop(&f);
 }
 
 Test(perf, takeoff_energy_is_half_the_engine_work) {
