@@ -106,7 +106,7 @@ typedef struct ch_tire_input {
     double p;          // [Pa] inflation pressure; 0: the file's INFLPRES (else NOMPRES)
     int ignore_limits; // 0 (default): saturate inputs to the file's ranges and flag them, as
                        // MF-Tyre and MFeval useMode 1xx; 1: evaluate as given and only flag,
-                       // as MFeval 2xx
+                       // as MFeval 2xx (a load above 100 FNOMIN is still evaluated at it)
 } ch_tire_input;
 
 // Flags in ch_tire_output.flags: the input was outside the model's range. They are

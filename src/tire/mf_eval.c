@@ -65,6 +65,7 @@ MF_INLINE void mf_consts_fill(const ch_tire* t, int ignore_limits, mf_consts* c)
     c->fz_max = given_or(mf, MF_FZMAX, HUGE_VAL);
     c->fz_min = given_or(mf, MF_FZMIN, 0.0);
     c->fz_min = c->fz_min > 0.0 ? c->fz_min : 0.0;
+    c->fz_cap = MF_FZ_CAP * mf->p[MF_FNOMIN];
     c->pres_lo = given_or(mf, MF_PRESMIN, -HUGE_VAL);
     c->pres_hi = given_or(mf, MF_PRESMAX, HUGE_VAL);
     // saturation (MFeval useMode 1xx) or none (2xx: evaluated as given, flags still set)

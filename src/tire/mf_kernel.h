@@ -27,6 +27,11 @@
 #include "tire/mf_params.h"
 
 #define MF_EPS 1e-6
+// Loads above MF_FZ_CAP FNOMIN are evaluated at it, with ignore_limits too: far beyond any
+// tire's range the coefficient polynomials in dfz overflow into Inf and NaN (the sample MF 5.2
+// set's Mz at 1700 FNOMIN; random points up to 300 FNOMIN were finite for the sample sets).
+// The conformance battery checks loads up to DBL_MAX in both modes.
+#define MF_FZ_CAP 100.0
 #define MF_PI 3.14159265358979323846
 
 // limits and constants of one tire that do not depend on the operating point
@@ -39,6 +44,7 @@ typedef struct mf_consts {
     double cam_lo, cam_hi;   // [rad]
     double kpu_lo, kpu_hi;   // [-]
     double fz_max, fz_min;   // [N] FZMAX (HUGE_VAL) and FZMIN (0)
+    double fz_cap;           // [N] MF_FZ_CAP FNOMIN: the largest load evaluated in any mode
     double pres_lo, pres_hi; // [Pa]
     // saturation bounds: the limits above (default), or +-HUGE_VAL and 0 with ignore_limits
     double sat_alp_lo, sat_alp_hi, sat_cam_lo, sat_cam_hi, sat_kpu_lo, sat_kpu_hi;
@@ -259,6 +265,9 @@ MF_INLINE mf_point mf_point_prepare(const mf_consts* c, double fz, double kappa,
     unsigned fl = 0;
     fl |= fz < 0.0 ? CH_TIRE_FLAG_FZ_NEGATIVE : 0u;
     fz = fz < 0.0 ? 0.0 : fz;
+    double fz_cap = c->fz_cap; // loaded unconditionally: the select must not guard a load
+    fl |= fz > fz_cap ? CH_TIRE_FLAG_FZ_HIGH : 0u;
+    fz = fz > fz_cap ? fz_cap : fz;
     q.ufz = fz;
     q.ukappa = kappa;
     double p_default = c->p_default; // loaded unconditionally: the select must not guard a load

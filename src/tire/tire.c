@@ -457,6 +457,8 @@ static int input_finite(const ch_tire_input* in) {
 #define CH_ENTRY_ALIGN
 #endif
 
+#define BOOK_FZ_CAP 1e8 // [N] a thousand times a truck tire's load
+
 CH_ENTRY_ALIGN void ch_tire_eval(const ch_tire* t, const ch_tire_input* in, ch_tire_output* out) {
     memset(out, 0, sizeof *out);
     if (!t || t->kind == CH_TIRE_NONE) {
@@ -477,12 +479,20 @@ CH_ENTRY_ALIGN void ch_tire_eval(const ch_tire* t, const ch_tire_input* in, ch_t
         return;
     }
     out->fz = in->fz;
+    // the '89 and simplified formulas are polynomials in Fz that overflow far beyond any tire:
+    // a load above BOOK_FZ_CAP is evaluated there and flagged (the MF kinds cap at 100 FNOMIN)
+    ch_tire_input capped = *in;
+    unsigned cap_flag = 0u;
+    if (t->kind != CH_TIRE_LINEAR && capped.fz > BOOK_FZ_CAP) {
+        capped.fz = out->fz = BOOK_FZ_CAP;
+        cap_flag = CH_TIRE_FLAG_FZ_HIGH;
+    }
     switch (t->kind) {
     case CH_TIRE_MF89:
-        ch_mf89_eval(t, in, out);
+        ch_mf89_eval(t, &capped, out);
         break;
     case CH_TIRE_SIMPLE:
-        ch_simple_eval(t, in, out);
+        ch_simple_eval(t, &capped, out);
         break;
     case CH_TIRE_LINEAR:
         ch_linear_eval(t, in, out);
@@ -490,6 +500,7 @@ CH_ENTRY_ALIGN void ch_tire_eval(const ch_tire* t, const ch_tire_input* in, ch_t
     default:
         break;
     }
+    out->flags |= cap_flag;
 }
 
 CH_ENTRY_ALIGN double ch_tire_eval_fy_pure(const ch_tire* t, const ch_tire_input* in) {

@@ -4,13 +4,15 @@
 //   - odd symmetry of Fy and Mz in alpha and of Fx in kappa where the set is symmetric;
 //   - saturation near mu Fz;
 //   - continuity along slip, speed and load;
-//   - no NaN or Inf anywhere in the input box, Fz = 0, Vx -> 0, |kappa| -> 1, |alpha| -> pi/2;
+//   - no NaN or Inf anywhere in the input box, Fz = 0, Vx -> 0, |kappa| -> 1, |alpha| -> pi/2,
+//     and at any load up to DBL_MAX in both limit modes;
 //   - negative Fz gives zero force and a flag;
 //   - the pure lateral force at a prepared load is the fast path's, bit for bit;
 //   - the ISO-W sign convention: alpha > 0 gives Fy < 0 and Mz > 0, kappa > 0 gives Fx > 0,
 //     gamma > 0 gives Fy < 0 (camber thrust toward the lean).
 #include "ch_test.h"
 
+#include <float.h>
 #include <string.h>
 
 typedef struct tire_case {
@@ -273,6 +275,59 @@ Test(tire_battery, finite_everywhere_in_the_input_box) {
         for (int q = 0; q < 5; q++)
             for (int i = 0; i < 4; i++)
                 cr_expect(isfinite(out[q][i]), "%s: batch output %d,%d", c->name, q, i);
+    }
+}
+
+// loads far beyond any range, in both limit modes: every output finite (MF kinds evaluate a
+// load above 100 FNOMIN at 100 FNOMIN and flag it), scalar, batch and at a prepared load
+Test(tire_battery, finite_at_any_load_in_both_limit_modes) {
+    double huge[] = {1e-300, 5e-324, 1e3, 1e6, 1e12, 1e300, DBL_MAX};
+    for (int k = 0; k < n_cases; k++) {
+        tire_case* c = &cases[k];
+        int bad = 0;
+        for (int a = 0; a < 7; a++)
+            for (int ig = 0; ig < 2; ig++)
+                for (int b = 0; b < 8; b += 3)
+                    for (int d = 0; d < 8; d += 2)
+                        for (int g = 0; g < 3; g++) {
+                            double fz = a >= 2 ? huge[a] * c->fz_nom : huge[a];
+                            fz = isfinite(fz) ? fz : DBL_MAX;
+                            ch_tire_input in = {fz, kappas[b], alphas[d], gammas[g], 20, 0, ig};
+                            ch_tire_output o;
+                            ch_tire_eval(&c->tire, &in, &o);
+                            ch_tire_fy_load at;
+                            ch_tire_fy_load_prepare(&c->tire, &in, &at);
+                            double vals[] = {o.fx,
+                                             o.fy,
+                                             o.mx,
+                                             o.my,
+                                             o.mz,
+                                             o.pneumatic_trail,
+                                             o.loaded_radius,
+                                             o.effective_radius,
+                                             ch_tire_fy_at_load(&at, alphas[d], 20)};
+                            for (size_t q = 0; q < sizeof vals / sizeof vals[0]; q++)
+                                if (!isfinite(vals[q]) && bad++ < 5)
+                                    cr_expect_fail("%s: output %zu not finite at Fz %g kappa %g "
+                                                   "alpha %g gamma %g, ignore_limits %d",
+                                                   c->name, q, fz, kappas[b], alphas[d], gammas[g],
+                                                   ig);
+                            if (a >= 4 && c->tire.kind >= CH_TIRE_MF52)
+                                cr_expect(o.flags & CH_TIRE_FLAG_FZ_HIGH, "%s: Fz %g flagged",
+                                          c->name, fz);
+                        }
+        double fz[4] = {DBL_MAX, 1e300, 1e12 * c->fz_nom, DBL_MAX}, out[5][4];
+        double ka[4] = {-1, 0.5, 0, 1}, al[4] = {0.3, -1.5, 0, 1.5}, ga[4] = {0.2, 0, -0.2, 0};
+        for (int ig = 0; ig < 2; ig++) {
+            ch_tire_batch_in bi = {fz, ka, al, ga, NULL, NULL, ig};
+            ch_tire_batch_out bo = {out[0], out[1], out[2], out[3], out[4]};
+            ch_tire_eval_batch(&c->tire, 4, &bi, &bo);
+            for (int q = 0; q < 5; q++)
+                for (int i = 0; i < 4; i++)
+                    cr_expect(isfinite(out[q][i]), "%s: batch output %d,%d, ignore_limits %d",
+                              c->name, q, i, ig);
+        }
+        cr_expect_eq(bad, 0, "%s: %d non-finite outputs", c->name, bad);
     }
 }
 
