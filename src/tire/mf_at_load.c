@@ -11,6 +11,10 @@
 
 #include "tire/tire_internal.h"
 
+// the terms of mf_fy0_load that Fy0 uses, kept in ch_tire_fy_load under the same names
+#define FY_LOAD_TERMS(X)                                                                           \
+    X(kya) X(kya_p) X(shy_a) X(shy_b) X(ey0) X(ey_a) X(ey_b) X(qy) X(cy) X(dy) X(svy)
+
 CH_CLONES void ch_tire_fy_load_prepare(const ch_tire* t, const ch_tire_input* in,
                                        ch_tire_fy_load* s) {
     memset(s, 0, sizeof *s);
@@ -29,31 +33,18 @@ CH_CLONES void ch_tire_fy_load_prepare(const ch_tire* t, const ch_tire_input* in
     // mf_point_prepare and mf_kernel_pre as the fast scalar path runs them (rs = 1)
     mf_point q = mf_point_prepare(c, in->fz, 0.0, 0.0, in->gamma, HUGE_VAL, in->p, 0);
     double bad = 0.0;
-    double fz = q.fz;
-    double fz0p = MFP(LFZO) * MFP(FNOMIN);        // (4.E1)
-    double dfz = (fz - fz0p) * c->inv_fz0p;       // (4.E2a)
-    double dpi = mf_dpi(c, q.p);                  // (4.E2b)
-    double gamma_s = mf_sin_small(q.gamma, &bad); // (4.E4)
-    double shape = mf_kya_shape(c, fz, fz0p, dpi, gamma_s, &bad);
+    mf_load_in li = mf_load_inputs(c, &q, &bad);
     double lmuy = MFP(LMUY);
-    mf_fy0_load l =
-        mf_lateral_load(c, fz, dfz, dpi, fz0p, gamma_s, shape, q.rs, lmuy, lmuy, c->is52);
+    mf_fy0_load l = mf_lateral_load(c, q.fz, li.dfz, li.dpi, li.fz0p, li.gamma_s, li.shape, q.rs,
+                                    lmuy, lmuy, c->is52);
     s->fast = 1;
     s->is52 = c->is52;
     s->vxlow = c->vxlow;
     s->alpha_lo = c->sat_alp_lo;
     s->alpha_hi = c->sat_alp_hi;
-    s->kya = l.kya;
-    s->kya_p = l.kya_p;
-    s->shy_a = l.shy_a;
-    s->shy_b = l.shy_b;
-    s->ey0 = l.ey0;
-    s->ey_a = l.ey_a;
-    s->ey_b = l.ey_b;
-    s->qy = l.qy;
-    s->cy = l.cy;
-    s->dy = l.dy;
-    s->svy = l.svy;
+#define FY_TERM_STORE(f) s->f = l.f;
+    FY_LOAD_TERMS(FY_TERM_STORE)
+#undef FY_TERM_STORE
 }
 
 // the slip part of the fast scalar path (mf_point_prepare's clamp of alpha, mf_kernel_pre's
@@ -65,17 +56,9 @@ MF_INLINE double fy_at_load(const ch_tire_fy_load* s, double alpha, double vx, i
     mf_sincos_small(alpha, &sa, &ca, &bad);
     double sn = sa * mf_sign(vx);
     mf_fy0_load l;
-    l.kya = s->kya;
-    l.kya_p = s->kya_p;
-    l.shy_a = s->shy_a;
-    l.shy_b = s->shy_b;
-    l.ey0 = s->ey0;
-    l.ey_a = s->ey_a;
-    l.ey_b = s->ey_b;
-    l.qy = s->qy;
-    l.cy = s->cy;
-    l.dy = s->dy;
-    l.svy = s->svy;
+#define FY_TERM_LOAD(f) l.f = s->f;
+    FY_LOAD_TERMS(FY_TERM_LOAD)
+#undef FY_TERM_LOAD
     l.muy = l.shy = l.by = 0.0; // not used by Fy0
     mf_fy0 ly = mf_lateral_slip(&l, sn, ca, is52);
     return mf_lateral_fy0(&ly, vx, &bad);

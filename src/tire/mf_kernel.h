@@ -326,6 +326,23 @@ MF_INLINE double mf_pressure_ratio(const mf_consts* c, double p) {
     return r > 2.2250738585072014e-308 ? r : 2.2250738585072014e-308;
 }
 
+// The load-, pressure- and camber-dependent inputs of the curves at a prepared point: Fz0'
+// (4.E1), dfz and dpi (4.E2), gamma* = sin(gamma) (4.E4) and the stiffness shape (4.E25).
+// Shared by the kernel and ch_tire_fy_load_prepare, which must compute them alike.
+typedef struct mf_load_in {
+    double fz0p, dfz, dpi, gamma_s, shape;
+} mf_load_in;
+
+MF_INLINE mf_load_in mf_load_inputs(const mf_consts* c, const mf_point* q, double* bad) {
+    mf_load_in r;
+    r.fz0p = MFP(LFZO) * MFP(FNOMIN);
+    r.dfz = (q->fz - r.fz0p) * c->inv_fz0p;
+    r.dpi = mf_dpi(c, q->p);
+    r.gamma_s = mf_sin_small(q->gamma, bad);
+    r.shape = mf_kya_shape(c, q->fz, r.fz0p, r.dpi, r.gamma_s, bad);
+    return r;
+}
+
 // What the first part of the kernel hands to the second: the arguments of the pure-slip
 // curves and the terms both parts use. The batch runs the two parts as two loops over a
 // chunk, through arrays of these fields: each loop's dependency chain is half as long, so
@@ -367,14 +384,12 @@ MF_INLINE void mf_kernel_pre(const mf_consts* c, const mf_point* q, int out_set,
     double bad = q->bad;
     double fz = q->fz, kappa = q->kappa, alpha = q->alpha, gamma = q->gamma, vx = q->vx;
     double rs = q->rs;
-    double fz0p = MFP(LFZO) * MFP(FNOMIN);  // (4.E1)
-    double dfz = (fz - fz0p) * c->inv_fz0p; // (4.E2a)
-    double dpi = mf_dpi(c, q->p);           // (4.E2b)
+    mf_load_in li = mf_load_inputs(c, q, &bad);
+    double fz0p = li.fz0p, dfz = li.dfz, dpi = li.dpi, gamma_s = li.gamma_s;
     double svx_sign = mf_sign(vx);
     double sa, ca; // sin and cos of alpha: alpha* = sa sgn(Vx) / ca
     mf_sincos_small(alpha, &sa, &ca, &bad);
     double sn = sa * svx_sign;
-    double gamma_s = mf_sin_small(gamma, &bad); // (4.E4) gamma* = sin(gamma)
     double avx = fabs(vx);
     double tan_a = 0.0, alpha_s = 0.0;
     if (out_set != MF_OUT_FY_PURE || decay) {
@@ -394,7 +409,7 @@ MF_INLINE void mf_kernel_pre(const mf_consts* c, const mf_point* q, int out_set,
     }
     double lmux_prime = lmux_star, lmuy_prime = lmuy_star; // (4.E8) with A_mu = 1
 
-    double shape = mf_kya_shape(c, fz, fz0p, dpi, gamma_s, &bad);
+    double shape = li.shape;
     mf_fy0 ly = mf_lateral_pre(c, fz, dfz, dpi, fz0p, sn, ca, gamma_s, shape, rs, lmuy_star,
                                lmuy_prime, is52);
     m->dfz = dfz;
