@@ -173,28 +173,35 @@ ch_status ch_handling_monotrack(const ch_vehicle* v, int laden, const ch_handlin
     return CH_OK;
 }
 
-// mirroring of the right side: Fy_R(alpha, gamma) = -Fy(-alpha, -gamma)
+// One side's tire input: the load per tire (twin tires share it) and, on the right side, the
+// mirrored angles, Fy_R(alpha, gamma) = -Fy(-alpha, -gamma); the tire's force times
+// *sign x *tires is the side's. Returns 0 when the wheel has lifted.
+static int side_input(int twin, int right, double fz_side, double alpha, double gamma, double vx,
+                      ch_tire_input* in, double* sign, double* tires) {
+    *tires = twin ? 2.0 : 1.0;
+    *sign = right ? -1.0 : 1.0;
+    *in = (ch_tire_input){.fz = fz_side / *tires,
+                          .kappa = 0.0,
+                          .alpha = *sign * alpha,
+                          .gamma = *sign * gamma,
+                          .vx = vx,
+                          .p = 0.0};
+    return in->fz > 0.0;
+}
+
 double ch_handling_side_fy(const ch_tire* t, int twin, int right, double fz_side, double alpha,
                            double gamma, double vx) {
-    double n = twin ? 2.0 : 1.0;
-    double s = right ? -1.0 : 1.0;
-    ch_tire_input in = {.fz = fz_side / n,
-                        .kappa = 0.0,
-                        .alpha = s * alpha,
-                        .gamma = s * gamma,
-                        .vx = vx,
-                        .p = 0.0};
-    if (!(in.fz > 0.0))
+    ch_tire_input in;
+    double s, n;
+    if (!side_input(twin, right, fz_side, alpha, gamma, vx, &in, &s, &n))
         return 0.0; // the wheel has lifted
     return s * n * ch_tire_eval_fy_pure(t, &in);
 }
 
 void ch_handling_side_prepare(ch_handling_side* s, const ch_tire* t, int twin, int right,
                               double fz_side, double gamma) {
-    s->n = twin ? 2.0 : 1.0;
-    s->sign = right ? -1.0 : 1.0;
-    ch_tire_input in = {.fz = fz_side / s->n, .kappa = 0.0, .gamma = s->sign * gamma, .p = 0.0};
-    s->lifted = !(in.fz > 0.0);
+    ch_tire_input in;
+    s->lifted = !side_input(twin, right, fz_side, 0.0, gamma, 0.0, &in, &s->sign, &s->n);
     ch_tire_fy_load_prepare(t, &in, &s->load);
 }
 
@@ -206,15 +213,9 @@ double ch_handling_side_fy_at(const ch_handling_side* s, double alpha, double vx
 
 double ch_handling_side_fy_mz(const ch_tire* t, int twin, int right, double fz_side, double alpha,
                               double gamma, double vx, double* mz) {
-    double n = twin ? 2.0 : 1.0;
-    double s = right ? -1.0 : 1.0;
-    ch_tire_input in = {.fz = fz_side / n,
-                        .kappa = 0.0,
-                        .alpha = s * alpha,
-                        .gamma = s * gamma,
-                        .vx = vx,
-                        .p = 0.0};
-    if (!(in.fz > 0.0)) {
+    ch_tire_input in;
+    double s, n;
+    if (!side_input(twin, right, fz_side, alpha, gamma, vx, &in, &s, &n)) {
         *mz = 0.0;
         return 0.0;
     }
