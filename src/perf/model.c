@@ -166,13 +166,19 @@ ch_status ch_perf_model_build(const ch_vehicle* v, const ch_powertrain* pt,
     m->drive = front && rear ? CH_PERF_ALL : (front ? CH_PERF_FRONT : CH_PERF_REAR);
     m->driven_rear_share = u0->n_axles > 1 ? (double)rear / (u0->n_axles - 1) : 0.0;
     m->front_share = m->drive == CH_PERF_ALL ? tr->front_torque_share : NAN;
-    int mu_source = 0, unused;
-    m->mu = isnan(opts->mu) ? driven_mu(v, s0, 0, u0->n_axles, &mu_source) : opts->mu;
-    m->mu_source = isnan(opts->mu) ? mu_source : 0;
-    m->mu_front = m->mu_rear = m->mu;
-    if (m->drive == CH_PERF_ALL && isnan(opts->mu)) {
-        m->mu_front = driven_mu(v, s0, 0, 1, &unused);
-        m->mu_rear = driven_mu(v, s0, 1, u0->n_axles, &unused);
+    m->mu_source = 0;
+    if (!isnan(opts->mu)) {
+        m->mu = m->mu_front = m->mu_rear = opts->mu;
+    } else if (m->drive == CH_PERF_ALL) {
+        // each end's friction once; mu is the lower (the minimum over every driven axle), its
+        // source that of the last axle without mu_x, as driven_mu reports it
+        int source_front, source_rear;
+        m->mu_front = driven_mu(v, s0, 0, 1, &source_front);
+        m->mu_rear = driven_mu(v, s0, 1, u0->n_axles, &source_rear);
+        m->mu = fmin(m->mu_front, m->mu_rear);
+        m->mu_source = source_rear != 1 ? source_rear : source_front;
+    } else {
+        m->mu = m->mu_front = m->mu_rear = driven_mu(v, s0, 0, u0->n_axles, &m->mu_source);
     }
 
     // driveline
