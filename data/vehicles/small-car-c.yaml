@@ -216,7 +216,8 @@ aero:
 
 engine:
   fuel: petrol
-  assumed: "0.9 L three-cylinder turbo petrol engine, mounted behind the rear axle: 66 kW at 5,500 rpm, 135 N m from 2,500 to 3,000 rpm"
+  assumed: "0.9 L three-cylinder turbo petrol engine, mounted behind the rear axle: 66 kW at 5,500 rpm, 135 N m from 2,500 to 3,000 rpm; mounted transversely, as rear-engine city cars of this size put it beside a transaxle, so its crankshaft's gyroscopic moment is about the car's y axis"
+  orientation: transverse
   full_load:
     assumed: "small turbo petrol engine: 135 N m from 2,500 to 3,000 rpm, 66 kW at 5,500 rpm (114.6 N m), cut at 6,300 rpm"
     speed: {unit: rpm, values: [800, 1000, 1500, 2000, 2500, 3000, 3500, 4000, 4500, 5000, 5500, 6000, 6300]}
