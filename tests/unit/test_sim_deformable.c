@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "ch_test.h"
+#include "sim_dt_energy.h"
 #include "sim_dt_test.h"
 #include "chassis/chassis.h"
 #include "chassis/sim.h"
@@ -234,8 +235,7 @@ Test(sim_deformable, twist_mode_frequency) {
     }
 }
 
-// kinetic and potential energy of the two-part body (the rigid model's, test_sim_double_track_
-// motion.c, with J_x - J_xr on the body frame, J_xr (p + phi_t')^2 / 2 and K_w phi_t^2 / 2)
+// kinetic and potential energy of the two-part body (the rigid model's of sim_dt_energy.h, with J_x - J_xr on the body frame, J_xr (p + phi_t')^2 / 2 and K_w phi_t^2 / 2)
 static double energy(const ch_sim_model* m, const double* y) {
     const dt_model* d = dt_of(m);
     double u = y[DT_U], v = y[DT_V], w = y[DT_W_], p = y[DT_P], q = y[DT_Q], r = y[DT_R];
@@ -243,24 +243,12 @@ static double energy(const ch_sim_model* m, const double* y) {
     double T = 0.5 * d->ms * (u * u + v * v + w * w) +
                0.5 * (jf * p * p + d->jy * q * q + d->jz * r * r - 2 * d->jxz * p * r) +
                0.5 * d->jx_twist * pr * pr;
-    for (int i = 0; i < d->n; i++) {
-        double ux = u - d->y[i] * r, uy = v + d->x[i] * r, zd = y[d->izd + i];
-        T += 0.5 * d->mu_[i] * (ux * ux + uy * uy + zd * zd);
-    }
-    double V = d->ms * d->g * y[DT_Z] + 0.5 * d->k_twist * y[d->itw] * y[d->itw];
     dt_eval e;
     double buf[CH_SIM_MAX_STATES];
     dt_kinematics(y, &e);
     dt_suspension(d, dt_twist_suspension_state(d, y, &e, buf), &e);
-    for (int i = 0; i < d->n; i++) {
-        double x = e.defl[i], z = y[d->iz + i], pen = d->r0[i] - z;
-        V += d->mu_[i] * d->g * z + d->fs0[i] * x + 0.5 * d->k[i] * x * x + 0.5 * d->kt[i] * pen * pen;
-    }
-    for (int k = 0; k < d->n_axles; k++) {
-        double rel = (e.defl[2 * k] - e.defl[2 * k + 1]) / d->track[k];
-        V += 0.5 * d->kbar[k] * rel * rel + d->pend[k] * (cos(rel) - 1);
-    }
-    return T + V;
+    return T + d->ms * d->g * y[DT_Z] + 0.5 * d->k_twist * y[d->itw] * y[d->itw] +
+           dt_test_energy_wheels(d, y, &e);
 }
 
 // without damping and tire horizontal forces a bounce-pitch-roll-twist motion keeps its
@@ -276,18 +264,9 @@ Test(sim_deformable, energy_is_conserved) {
         double e_static = energy(m, y);
         y[DT_Z] += 0.02, y[DT_PHI] += 0.01, y[DT_THETA] -= 0.008, y[DT_P] = 0.05, y[DT_Q] = 0.02;
         y[d->itw] = 0.01, y[d->itw + 1] = -0.1, y[d->izd + 2] = 0.1;
-        double e0 = energy(m, y), motion = e0 - e_static;
-        cr_assert(motion > 10, "energy of the motion %g J", motion);
-        ch_sim_run_opts o;
-        ch_sim_run_opts_init(&o);
-        o.integrator = CH_SIM_RK4;
-        o.dt = 2e-4;
-        o.duration = 10;
-        o.record_every = 0;
         ch_sim_result res;
-        cr_assert_eq(ch_sim_run(m, y, NULL, &o, &res, NULL), CH_OK);
-        double e1 = energy(m, res.final_state);
-        cr_expect(fabs(e1 - e0) < 1e-6 * motion, "drift %g J of %g J", e1 - e0, motion);
+        double motion, drift = dt_test_energy_drift(m, y, e_static, energy, &res, &motion);
+        cr_expect(fabs(drift) < 1e-6 * motion, "drift %g J of %g J", drift, motion);
         cr_expect(fabs(res.final_state[d->itw] - y[d->itw]) > 1e-4, "it twisted");
         ch_sim_result_free(&res);
         ch_sim_model_free(m);

@@ -24,18 +24,9 @@ Test(sim_double_track_motion, energy_is_conserved) {
     double e_static = dt_test_energy(m, y);
     y[DT_Z] += 0.02, y[DT_PHI] += 0.01, y[DT_THETA] -= 0.008, y[DT_P] = 0.05;
     y[d->izd] = 0.1;
-    double e0 = dt_test_energy(m, y), motion = e0 - e_static;
-    cr_assert(motion > 10, "energy of the motion %g J", motion);
-    ch_sim_run_opts o;
-    ch_sim_run_opts_init(&o);
-    o.integrator = CH_SIM_RK4;
-    o.dt = 2e-4;
-    o.duration = 10;
-    o.record_every = 0;
     ch_sim_result res;
-    cr_assert_eq(ch_sim_run(m, y, NULL, &o, &res, NULL), CH_OK);
-    double e1 = dt_test_energy(m, res.final_state);
-    cr_expect(fabs(e1 - e0) < 1e-6 * motion, "drift %g J of %g J", e1 - e0, motion);
+    double motion, drift = dt_test_energy_drift(m, y, e_static, dt_test_energy, &res, &motion);
+    cr_expect(fabs(drift) < 1e-6 * motion, "drift %g J of %g J", drift, motion);
     // and it moved: the final state is not the initial one
     cr_expect(fabs(res.final_state[DT_Z] - y[DT_Z]) + fabs(res.final_state[DT_PHI] - y[DT_PHI]) > 1e-4);
     ch_sim_result_free(&res);
