@@ -87,9 +87,15 @@ void dt_evaluate(const ch_sim_model* m, const double* y, const ch_sim_controls* 
         double lx = e->fxv[i] - d->mu_[i] * ax_e, ly = e->fyv[i] - d->mu_[i] * ay_e;
         double jack = -ly * d->hrc[i] / d->yc[i];
         fv[i] = e->fs[i] + jack + dt_anti_force(d, i, e->fxv[i]); // anti-dive, anti-squat
-        fbx += fv[i] * R[2][0];
-        fby += fv[i] * R[2][1];
-        fbz += fv[i] * R[2][2];
+        // the link forces lie in the road plane: in the pitched and rolled body's axes
+        // lx (ct, st sf, st cf) + ly (0, cf, -sf) (A.8), their normal share lz with the rest
+        // (the in-plane shares to first order). Their moment is their height below the centre
+        // of mass h_s times them: the contact point's body coordinates move with the pitch as
+        // much as lz's lever does, and the two cancel
+        double lz = lx * e->st * e->cf - ly * e->sf;
+        fbx += fv[i] * R[2][0] + lx * (e->ct - 1);
+        fby += fv[i] * R[2][1] + lx * e->st * e->sf + ly * (e->cf - 1);
+        fbz += fv[i] * R[2][2] + lz;
         mx += d->y[i] * fv[i] * R[2][2] + d->hs * ly;
         my += -d->x[i] * fv[i] * R[2][2] - d->hs * lx - d->mu_[i] * d->hu[i] * ax_e;
         mzb += fv[i] * (d->x[i] * R[2][1] - d->y[i] * R[2][0]);

@@ -73,9 +73,12 @@ static void ramp_run(const ch_sim_model* m, double V, double rate, double dt, do
     cr_assert_eq(ch_sim_run(m, y, &u, &o, res, &e), CH_OK, "%s", ch_error_format(&e, buf, sizeof buf));
 }
 
-// the lateral acceleration at the same steer within 1 % of ch. 25's at 1 to 4 m/s^2 (beyond,
-// small-car-a falls 1.0-1.3 % below it at 4-4.6 m/s^2: the tires' vertical compliance in roll,
-// which ch. 25 leaves out, moves load transfer between the axles)
+// the lateral acceleration at the same steer within 1 % of ch. 25's at 1 to 3 m/s^2 and 1.5 %
+// to 4 m/s^2: already in the linear range the models sit 0.5-0.8 % below ch. 25, from what
+// 25.11-25.13 leave out (test_sim_linear_handling.c lists them: the wheels' gyroscopic roll,
+// the tires' vertical compliance in roll, the aligning moment's share in the steering
+// compliance), and small-car-a falls to 1.0-1.3 % below it at 3.5-4.6 m/s^2, where the tires'
+// vertical compliance moves load transfer between the axles
 Test(sim_double_track_steer, ramp_steer_matches_the_steady_state) {
     const char* names[] = {"saloon-a", "small-car-a"};
     const double V = 20, rate = 1 * DEG;
@@ -101,7 +104,8 @@ Test(sim_double_track_steer, ramp_steer_matches_the_steady_state) {
                 double ay = s->u * s->r; // steady: v' = 0
                 if (ay < 0.9 || ay > 4.0 || fmod(s->t, 5.0) > 0.005) continue;
                 double ah = handling_ay(h, l, V, s->steering_wheel_angle / tau);
-                cr_expect(fabs(ay - ah) < 0.01 * ah, "%s %s t %g: ay %g, ch. 25 %g (%+.2f %%)",
+                double tol = ay < 3.0 ? 0.01 : 0.015;
+                cr_expect(fabs(ay - ah) < tol * ah, "%s %s t %g: ay %g, ch. 25 %g (%+.2f %%)",
                           names[k], ch_sim_model_kind_name(m->kind), s->t, ay, ah,
                           100 * (ay - ah) / ah);
                 checked++;

@@ -1,7 +1,9 @@
 // Anti-dive and anti-squat of the double-track models (docs/sim.md, step 11): in steady
 // braking (the 10-DOF with a constant braking force, no drag or rolling resistance) the front
 // springs carry (1 - anti_f) of the sprung load transfer m_s a h_s / l: their travel against
-// that closed form within 1 %; 100 % leaves no front dive; zero is the model without it.
+// that closed form within 0.2 %, and the tires carry the weight, m g to 1e-4 (the link forces
+// lie in the road plane: along the pitched body's x they would lift it by F_x theta, 7 % of
+// the travel); 100 % leaves no front dive; zero is the model without it.
 #include <math.h>
 
 #include "ch_test.h"
@@ -19,24 +21,12 @@ static void travel(const ch_sim_model* m, const double* y, double* x) {
     for (int i = 0; i < d->n; i++) x[i] = e.defl[i];
 }
 
-// saloon-a braking at 0.5 g from 30 m/s on the 10-DOF model: the state after 2.5 s (the pitch
+// saloon-a braking at 0.5 g from 30 m/s on the 10-DOF model: the state after 4.5 s (the pitch
 // transient gone) and the deceleration then
 static void braking(ch_vehicle* v, double anti_f, double anti_r, double* x, double* decel,
-                    const dt_model** dm, ch_sim_model** out) {
+                    double* load, const dt_model** dm, ch_sim_model** out) {
     v->units[0].axles[0].anti_dive = anti_f;
     v->units[0].axles[1].anti_dive = anti_r;
-    // springs and tires 20 times stiffer, dampers sqrt(20) times: the model applies the tire
-    // forces along the pitched body's x, whose vertical share F_x theta (9 % of the load
-    // transfer at saloon-a's own pitch) is then 0.3 %
-    for (int k = 0; k < 2; k++) {
-        ch_axle* ax = &v->units[0].axles[k];
-        ax->suspension_stiffness *= 20;
-        ax->tire.vertical_stiffness *= 20;
-        ax->suspension_damping *= sqrt(20);
-        ax->damping_bump *= sqrt(20);
-        ax->damping_rebound *= sqrt(20);
-        ax->roll_stiffness *= 20;
-    }
     ch_sim_model* m = dt_test_model(v, CH_SIM_10DOF, 0);
     dt_model* d = (dt_model*)m->impl;
     d->has_aero = 0;
@@ -50,13 +40,16 @@ static void braking(ch_vehicle* v, double anti_f, double anti_r, double* x, doub
     ch_sim_run_opts_init(&o);
     o.integrator = CH_SIM_RK4;
     o.dt = 1e-3;
-    o.duration = 2.5;
+    o.duration = 4.5;
     o.record_every = 0;
     ch_sim_result res;
     cr_assert_eq(ch_sim_run(m, y, &u, &o, &res, NULL), CH_OK);
     travel(m, res.final_state, x);
-    ch_sim_model_rhs(m, 0, res.final_state, &u, f);
+    dt_eval e;
+    dt_evaluate(m, res.final_state, &u, &e, f, NULL);
     *decel = -f[DT_U];
+    *load = 0;
+    for (int i = 0; i < d->n; i++) *load += e.fz[i];
     ch_sim_result_free(&res);
     *dm = d;
     *out = m;
@@ -66,11 +59,12 @@ Test(sim_susp_anti, braking_travel_against_the_closed_form) {
     double anti[] = {0.0, 0.3, 0.6, 1.0};
     double x0 = NAN;
     for (int j = 0; j < 4; j++) {
-        double x[CH_SIM_MAX_WHEELS], a;
+        double x[CH_SIM_MAX_WHEELS], a, load;
         const dt_model* d;
         ch_sim_model* m;
         ch_vehicle* vj = dt_test_vehicle("saloon-a");
-        braking(vj, anti[j], 0.5 * anti[j], x, &a, &d, &m);
+        braking(vj, anti[j], 0.5 * anti[j], x, &a, &load, &d, &m);
+        CH_EXPECT_REL(load, d->m * d->g, 1e-4, "the tires' loads");
         cr_assert(fabs(a - 0.5 * d->g) < 0.02 * d->g, "decelerating at %g", a);
         double l = d->x[0] - d->x[d->n - 1];
         double mh = d->ms * d->hs;
@@ -82,11 +76,11 @@ Test(sim_susp_anti, braking_travel_against_the_closed_form) {
                     x[0] * 1e3, want_f * 1e3, x[2] * 1e3, want_r * 1e3);
         if (j == 0) x0 = x[0];
         if (anti[j] < 1) {
-            CH_EXPECT_REL(x[0], want_f, 0.01, "front travel");
+            CH_EXPECT_REL(x[0], want_f, 0.002, "front travel");
         } else {
             cr_expect(fabs(x[0]) < 0.01 * x0, "no front dive: %g mm of %g", x[0] * 1e3, x0 * 1e3);
         }
-        CH_EXPECT_REL(x[2], want_r, 0.01, "rear travel");
+        CH_EXPECT_REL(x[2], want_r, 0.002, "rear travel");
         CH_EXPECT_REL(x[0], x[1], 1e-9, "left and right alike");
         ch_sim_model_free(m);
         ch_vehicle_free(vj);
