@@ -79,7 +79,8 @@ extern "C" {
     X(CH_DIM_MASS_PER_LENGTH, "mass per distance", "kg/m", CH_UNIT_G_PER_KM)                       \
     X(CH_DIM_VDV, "vibration dose value", "m/s^1.75", CH_UNIT_SI)                                  \
     X(CH_DIM_ROAD_PSD, "road elevation PSD", "m^3", CH_UNIT_SI)                                    \
-    X(CH_DIM_SPATIAL_FREQUENCY, "spatial frequency", "1/m", CH_UNIT_SI)
+    X(CH_DIM_SPATIAL_FREQUENCY, "spatial frequency", "1/m", CH_UNIT_SI)                           \
+    X(CH_DIM_DAMPER_SPEED, "damper speed", "m/s", CH_UNIT_SI)
 
 typedef enum ch_dim {
 #define CH_DIM_ENUM(id, name, si, disp) id,

@@ -96,6 +96,8 @@ static const dims dim_exponents[CH_DIM_COUNT] = {
     [CH_DIM_VDV] = {{0, 0, 0, 0, 0, 0}},
     [CH_DIM_ROAD_PSD] = {{0, 3, 0, 0, 0, 0}},
     [CH_DIM_SPATIAL_FREQUENCY] = {{0, -1, 0, 0, 0, 0}},
+    // a speed shown in m/s, as damper dynamometer curves are (a vehicle's speed: km/h)
+    [CH_DIM_DAMPER_SPEED] = {{0, 1, -1, 0, 0, 0}},
 };
 
 // unit symbols: factor to SI and dimensions; "prefixable" symbols take SI prefixes

@@ -212,7 +212,7 @@ static const ch_field axle_brake_fields[] = {
 static SCHEMA(axle_brake_schema, "brake", "The axle's brakes (G&M 24.2).", axle_brake_fields);
 
 static const ch_field damper_table_fields[] = {
-    ARRAY(ch_damper_table, velocity, n_velocity, "velocity", CH_DIM_SPEED, "v",
+    ARRAY(ch_damper_table, velocity, n_velocity, "velocity", CH_DIM_DAMPER_SPEED, "v",
           "suspension velocity, compression positive, strictly increasing (at least 2 points)", REQ),
     ARRAY(ch_damper_table, force, n_force, "force", CH_DIM_FORCE, "F",
           "damper force at each velocity, compression positive (linear between the points and "

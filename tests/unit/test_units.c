@@ -97,6 +97,10 @@ Test(units, display_conversion) {
     CH_EXPECT_REL(ch_dim_to_display(CH_DIM_ANGULAR_SPEED, 2 * M_PI), 60.0, 1e-15, "rpm");
     cr_expect_str_eq(ch_dim_display_unit(CH_DIM_POWER), "kW");
     cr_expect_str_eq(ch_dim_name(CH_DIM_MASS), "mass");
+    // a damper's speed stays in m/s, as dynamometer curves give it, and reads any speed unit
+    cr_expect_str_eq(ch_dim_display_unit(CH_DIM_DAMPER_SPEED), "m/s");
+    CH_EXPECT_REL(ch_dim_to_display(CH_DIM_DAMPER_SPEED, 0.25), 0.25, 1e-15, "m/s");
+    CH_EXPECT_REL(parse_ok("260 mm/s", CH_DIM_DAMPER_SPEED), 0.26, 1e-15, "mm/s");
 }
 
 Test(units, conversions_are_correctly_rounded) {
