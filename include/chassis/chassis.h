@@ -27,6 +27,7 @@
 #include "chassis/perf.h"
 #include "chassis/cycle.h"
 #include "chassis/brake.h"
+#include "chassis/lap.h"
 #include "chassis/output.h"
 #include "chassis/analysis.h"
 

@@ -1,0 +1,147 @@
+// The lap analysis: the vehicle's model, the track, the lap's envelope (level road, speeds
+// up to the top speed), the quasi-steady speed profile, and from it the lap and sector
+// times, the shares of the lap, fuel or energy and the sensitivities.
+#include <math.h>
+#include <string.h>
+
+#include "lap/lap_internal.h"
+
+ch_lap_opts ch_lap_opts_default(void) {
+    ch_lap_opts o;
+    memset(&o, 0, sizeof o);
+    snprintf(o.track, sizeof o.track, "monza");
+    o.line = CH_LAP_LINE_CENTRE;
+    o.ds = 1.0;
+    o.sensitivities = 1;
+    return o;
+}
+
+void ch_lap_result_free(ch_lap_result* r) {
+    if (!r)
+        return;
+    ch_free(r->points);
+    ch_lap_envelope_free(r->envelope);
+    ch_free(r);
+}
+
+ch_status ch_lap_time_of_model(const ch_lap_model* m, const ch_lap_track* t, double* time,
+                               ch_error* err) {
+    ch_lap_envelope* e = NULL;
+    ch_lap_profile p;
+    ch_status s = ch_lap_envelope_for_lap(m, NULL, &e, err);
+    if (s == CH_OK)
+        s = ch_lap_profile_alloc(t->n, &p, err);
+    if (s == CH_OK) {
+        s = ch_lap_qss(e, t, &p, err);
+        *time = p.time;
+        ch_lap_profile_free(&p);
+    }
+    ch_lap_envelope_free(e);
+    return s;
+}
+
+ch_status ch_lap_time(const ch_vehicle* v, int laden, const ch_lap_track* t, double* time,
+                      ch_error* err) {
+    ch_lap_model m;
+    ch_status s = ch_lap_model_build(v, laden, &m, err);
+    return s == CH_OK ? ch_lap_time_of_model(&m, t, time, err) : s;
+}
+
+// sector times, extremes and the shares of the lap time at full throttle, braking and
+// cornering, from the profile
+static void summarise(const ch_lap_track* t, const ch_lap_profile* p, ch_lap_result* r) {
+    r->n_sectors = t->n_sectors;
+    double from = 0;
+    for (int k = 0; k < t->n_sectors; k++) {
+        r->sectors[k].from = from;
+        r->sectors[k].to = t->sector_end[k];
+        from = t->sector_end[k];
+    }
+    double share[3] = {0, 0, 0};
+    r->max_speed = 0;
+    r->min_speed = INFINITY;
+    int steps = t->closed ? t->n : t->n - 1;
+    for (int i = 0; i < steps; i++) {
+        int j = (i + 1) % t->n;
+        double dt = 2 * t->ds / (p->speed[i] + p->speed[j]);
+        share[p->phase[i] + 1] += dt;
+        double mid = t->s[i] + 0.5 * t->ds;
+        for (int k = 0; k < r->n_sectors; k++)
+            if (mid >= r->sectors[k].from && (mid < r->sectors[k].to || k == r->n_sectors - 1)) {
+                r->sectors[k].time += dt;
+                break;
+            }
+    }
+    for (int i = 0; i < t->n; i++) {
+        r->max_speed = fmax(r->max_speed, p->speed[i]);
+        r->min_speed = fmin(r->min_speed, p->speed[i]);
+    }
+    r->braking = share[0] / p->time;
+    r->cornering = share[1] / p->time;
+    r->full_throttle = share[2] / p->time;
+}
+
+static ch_status fill_points(const ch_lap_track* t, const ch_lap_profile* p, ch_lap_result* r,
+                             ch_error* err) {
+    r->points = ch_malloc((size_t)t->n * sizeof *r->points);
+    if (!r->points)
+        return ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+    r->n = t->n;
+    for (int i = 0; i < t->n; i++) {
+        ch_lap_point* q = &r->points[i];
+        q->s = t->s[i];
+        q->x = t->x[i];
+        q->y = t->y[i];
+        q->curvature = t->curvature[i];
+        q->speed = p->speed[i];
+        q->ax = p->ax[i];
+        q->ay = p->ay[i];
+        ch_lap_drive_force(&r->model, p->speed[i], &q->gear);
+    }
+    return CH_OK;
+}
+
+ch_status ch_lap_analyze(const ch_vehicle* v, const ch_lap_opts* opts, ch_lap_result** out,
+                         ch_error* err) {
+    *out = NULL;
+    ch_lap_opts o = opts ? *opts : ch_lap_opts_default();
+    if (o.method != 0)
+        return ch_error_set(err, CH_E_UNSUPPORTED, NULL, 0, NULL,
+                            "--method ocp is not built yet");
+    ch_lap_result* r = ch_calloc(1, sizeof *r);
+    if (!r)
+        return ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+    snprintf(r->vehicle_name, sizeof r->vehicle_name, "%s", v->name);
+    ch_lap_track* t = NULL;
+    ch_lap_profile p = {0};
+    ch_status s = ch_lap_model_build(v, o.laden, &r->model, err);
+    if (s == CH_OK)
+        s = ch_lap_track_load(o.track, (ch_lap_line)o.line, o.ds, &t, err);
+    if (s == CH_OK)
+        s = ch_lap_envelope_for_lap(&r->model, v->name, &r->envelope, err);
+    if (s == CH_OK)
+        s = ch_lap_profile_alloc(t->n, &p, err);
+    if (s == CH_OK)
+        s = ch_lap_qss(r->envelope, t, &p, err);
+    if (s == CH_OK) {
+        snprintf(r->track, sizeof r->track, "%s", t->name);
+        r->closed = t->closed;
+        r->length = t->length;
+        r->lap_time = p.time;
+        summarise(t, &p, r);
+        r->warnings = r->envelope->warnings;
+        s = fill_points(t, &p, r, err);
+    }
+    if (s == CH_OK)
+        s = ch_lap_fuel(v, r, err);
+    if (s == CH_OK && o.sensitivities)
+        s = ch_lap_sensitivities(v, o.laden, t, r, err);
+    ch_lap_profile_free(&p);
+    ch_lap_track_free(t);
+    if (s != CH_OK) {
+        ch_lap_result_free(r);
+        return s;
+    }
+    *out = r;
+    return CH_OK;
+}

@@ -1,0 +1,371 @@
+// Tracks for the lap: the built-in circuits (data/tracks, its SOURCES.md), the Formula Student
+// events, a user's centre line `x_m,y_m[,w_tr_right_m,w_tr_left_m]` or a curvature table
+// `s_m,curvature_1pm`; resampled every ds along the line, with the curvature of a cubic
+// spline through the points (periodic for a circuit; GSL's interpolation).
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_spline.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "lap/lap_internal.h"
+
+// Formula Student Rules 2024, D 4 (acceleration: 75 m from a standing start) and D 5
+// (skidpad: two circles of 15.25 m inner diameter in a 3 m wide lane, the driven line on the
+// lane's centre, radius 9.125 m; two laps each way, the second of each timed, the result the
+// mean of the two timed laps, equal here by symmetry)
+#define FS_ACCEL_LENGTH 75.0
+#define FS_SKIDPAD_RADIUS (15.25 / 2 + 1.5)
+
+static const ch_lap_track_info tracks[] = {
+    {"monza", "Autodromo Nazionale Monza (TUMFTM racetrack-database)"},
+    {"spa", "Circuit de Spa-Francorchamps (TUMFTM racetrack-database)"},
+    {"silverstone", "Silverstone Circuit (TUMFTM racetrack-database)"},
+    {"hockenheim", "Hockenheimring (TUMFTM racetrack-database)"},
+    {"fs-acceleration", "Formula Student acceleration: 75 m from a standing start"},
+    {"fs-skidpad", "Formula Student skidpad: one timed lap of the 9.125 m circle"},
+};
+#define N_TRACKS (int)(sizeof tracks / sizeof tracks[0])
+#define N_CIRCUITS 4
+
+const ch_lap_track_info* ch_lap_track_list(int* n) {
+    if (n)
+        *n = N_TRACKS;
+    return tracks;
+}
+
+void ch_lap_track_free(ch_lap_track* t) {
+    if (!t)
+        return;
+    ch_free(t->s);
+    ch_free(t->x);
+    ch_free(t->y);
+    ch_free(t->curvature);
+    ch_free(t);
+}
+
+static ch_status track_alloc(const char* name, int n, double ds, int closed, ch_lap_track** out,
+                             ch_error* err) {
+    *out = NULL;
+    ch_lap_track* t = ch_calloc(1, sizeof *t);
+    if (t) {
+        t->s = ch_malloc((size_t)n * sizeof(double));
+        t->x = ch_malloc((size_t)n * sizeof(double));
+        t->y = ch_malloc((size_t)n * sizeof(double));
+        t->curvature = ch_malloc((size_t)n * sizeof(double));
+    }
+    if (!t || !t->s || !t->x || !t->y || !t->curvature) {
+        ch_lap_track_free(t);
+        return ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+    }
+    snprintf(t->name, sizeof t->name, "%s", name);
+    t->n = n;
+    t->ds = ds;
+    t->closed = closed;
+    t->length = closed ? n * ds : (n - 1) * ds;
+    t->standing_start = !closed; // an open track is a run from rest (a stage, a drag strip)
+    // three equal sectors unless the track gives them
+    t->n_sectors = 3;
+    for (int k = 0; k < 3; k++)
+        t->sector_end[k] = t->length * (k + 1) / 3;
+    *out = t;
+    return CH_OK;
+}
+
+// x, y from the curvature by integrating the heading (midpoint rule)
+static void integrate_line(ch_lap_track* t) {
+    double x = 0, y = 0, psi = 0;
+    for (int i = 0; i < t->n; i++) {
+        t->s[i] = i * t->ds;
+        t->x[i] = x;
+        t->y[i] = y;
+        double dpsi = t->curvature[i] * t->ds;
+        x += t->ds * cos(psi + 0.5 * dpsi);
+        y += t->ds * sin(psi + 0.5 * dpsi);
+        psi += dpsi;
+    }
+}
+
+ch_status ch_lap_track_from_curvature(const char* name, const double* curvature, int n,
+                                      double ds, int closed, ch_lap_track** out, ch_error* err) {
+    if (n < 2 || !(ds > 0))
+        return ch_error_set(err, CH_E_INVALID_ARG, NULL, 0, NULL,
+                            "a track of at least 2 points with a positive spacing");
+    ch_status s = track_alloc(name, n, ds, closed, out, err);
+    if (s != CH_OK)
+        return s;
+    memcpy((*out)->curvature, curvature, (size_t)n * sizeof(double));
+    integrate_line(*out);
+    return CH_OK;
+}
+
+//---------------------------------- reading ------------------------------------------------------
+
+typedef struct table {
+    int n, cols, curvature, closed; // closed: -1 not said, 0 open, 1 closed
+    double* col[2];
+} table;
+
+static void table_free(table* tb) {
+    ch_free(tb->col[0]);
+    ch_free(tb->col[1]);
+}
+
+// the numbers of one line into v (at most 4); returns how many, -1 for a bad number
+static int parse_numbers(char* line, double* v) {
+    int n = 0;
+    char* p = line;
+    while (*p) {
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (!*p || *p == '\r')
+            break;
+        char* end;
+        double d = strtod(p, &end);
+        if (end == p || !isfinite(d) || n == 4)
+            return -1;
+        v[n++] = d;
+        p = end;
+        while (*p == ' ' || *p == '\t' || *p == '\r')
+            p++;
+        if (*p == ',')
+            p++;
+        else if (*p)
+            return -1;
+    }
+    return n;
+}
+
+static ch_status read_table(const char* path, table* tb, ch_error* err) {
+    memset(tb, 0, sizeof *tb);
+    tb->closed = -1;
+    char* text = NULL;
+    ch_status s = ch_read_file(path, 64u << 20, &text, NULL, err);
+    if (s != CH_OK)
+        return s;
+    int cap = 0, line_no = 0;
+    char* save = NULL;
+    for (char* line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        line_no++;
+        const char* p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (!*p || *p == '\r')
+            continue;
+        if (*p == '#' || (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z')) {
+            if (strstr(p, "curvature"))
+                tb->curvature = 1;
+            if (strstr(p, "# closed"))
+                tb->closed = 1;
+            if (strstr(p, "# open"))
+                tb->closed = 0;
+            continue;
+        }
+        double v[4];
+        int k = parse_numbers(line, v);
+        if (k < 2 || (tb->cols && k != tb->cols) || k == 3) {
+            s = ch_error_set(err, CH_E_INVALID_INPUT, path, line_no, NULL,
+                             k < 0 ? "not a number" : "expected x_m,y_m[,w_tr_right_m,w_tr_left_m] "
+                                                      "or s_m,curvature_1pm");
+            break;
+        }
+        tb->cols = k;
+        if (tb->n == cap) {
+            cap = cap ? 2 * cap : 1024;
+            for (int c = 0; c < 2; c++) {
+                double* grown = ch_realloc(tb->col[c], (size_t)cap * sizeof(double));
+                if (!grown) {
+                    s = ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+                    break;
+                }
+                tb->col[c] = grown;
+            }
+            if (s != CH_OK)
+                break;
+        }
+        tb->col[0][tb->n] = v[0];
+        tb->col[1][tb->n] = v[1];
+        tb->n++;
+    }
+    ch_free(text);
+    if (s == CH_OK && tb->n < 3)
+        s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL,
+                         "a track needs at least 3 points (got %d)", tb->n);
+    if (s != CH_OK)
+        table_free(tb);
+    return s;
+}
+
+// a curvature table: resampled every ds by linear interpolation in s
+static ch_status track_of_curvature(const char* path, table* tb, double ds, ch_lap_track** out,
+                                    ch_error* err) {
+    for (int i = 1; i < tb->n; i++)
+        if (!(tb->col[0][i] > tb->col[0][i - 1]))
+            return ch_error_set(err, CH_E_INVALID_INPUT, path, 0, "s_m",
+                                "distances must increase (point %d)", i + 1);
+    double len = tb->col[0][tb->n - 1] - tb->col[0][0];
+    int closed = tb->closed != 0;
+    int n = (int)floor(len / ds + 1e-9) + (closed ? 0 : 1);
+    if (n < 2)
+        return ch_error_set(err, CH_E_INVALID_INPUT, path, 0, "s_m", "shorter than two steps");
+    ch_status s = track_alloc(path, n, ds, closed, out, err);
+    if (s != CH_OK)
+        return s;
+    int j = 0;
+    for (int i = 0; i < n; i++) {
+        double si = tb->col[0][0] + i * ds;
+        while (j < tb->n - 2 && tb->col[0][j + 1] < si)
+            j++;
+        double f = (si - tb->col[0][j]) / (tb->col[0][j + 1] - tb->col[0][j]);
+        f = fmin(fmax(f, 0.0), 1.0);
+        (*out)->curvature[i] = (1 - f) * tb->col[1][j] + f * tb->col[1][j + 1];
+    }
+    integrate_line(*out);
+    return CH_OK;
+}
+
+// a line of points: cubic splines x(t), y(t) on the chord length t (periodic when closed),
+// sampled every ds with kappa = (x' y'' - y' x'') / (x'^2 + y'^2)^(3/2)
+static ch_status track_of_points(const char* path, table* tb, double ds, ch_lap_track** out,
+                                 ch_error* err) {
+    int n = tb->n;
+    double* x = tb->col[0];
+    double* y = tb->col[1];
+    double total = 0;
+    for (int i = 1; i < n; i++)
+        total += hypot(x[i] - x[i - 1], y[i] - y[i - 1]);
+    double gap = hypot(x[0] - x[n - 1], y[0] - y[n - 1]);
+    int closed = tb->closed >= 0 ? tb->closed : gap <= 2 * total / (n - 1);
+    if (closed && gap < 1e-9)
+        n--; // the file repeats its first point
+    int np = closed ? n + 1 : n;
+    double* t = ch_malloc((size_t)np * 3 * sizeof(double));
+    if (!t)
+        return ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+    double* xs = t + np;
+    double* ys = t + 2 * np;
+    t[0] = 0;
+    for (int i = 0; i < np; i++) {
+        int k = i % n;
+        xs[i] = x[k];
+        ys[i] = y[k];
+        if (i > 0) {
+            double d = hypot(xs[i] - xs[i - 1], ys[i] - ys[i - 1]);
+            if (!(d > 1e-9)) {
+                ch_free(t);
+                return ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL,
+                                    "points %d and %d are the same", i, i + 1);
+            }
+            t[i] = t[i - 1] + d;
+        }
+    }
+    const gsl_interp_type* type = closed ? gsl_interp_cspline_periodic : gsl_interp_cspline;
+    gsl_spline* sx = gsl_spline_alloc(type, (size_t)np);
+    gsl_spline* sy = gsl_spline_alloc(type, (size_t)np);
+    gsl_interp_accel* acc = gsl_interp_accel_alloc();
+    ch_status s = CH_OK;
+    if (!sx || !sy || !acc) {
+        s = ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+    } else {
+        int gs = gsl_spline_init(sx, t, xs, (size_t)np);
+        if (!gs)
+            gs = gsl_spline_init(sy, t, ys, (size_t)np);
+        if (gs)
+            s = ch_error_gsl(err, gs, "track spline");
+    }
+    double len = t[np - 1];
+    int m = (int)floor(len / ds + 1e-9) + (closed ? 0 : 1);
+    if (s == CH_OK && m < 2)
+        s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL, "shorter than two steps");
+    if (s == CH_OK)
+        s = track_alloc(path, m, closed ? len / m : ds, closed, out, err);
+    for (int i = 0; s == CH_OK && i < m; i++) {
+        ch_lap_track* tr = *out;
+        double ti = fmin(i * tr->ds, len);
+        double x1 = gsl_spline_eval_deriv(sx, ti, acc), x2 = gsl_spline_eval_deriv2(sx, ti, acc);
+        double y1 = gsl_spline_eval_deriv(sy, ti, acc), y2 = gsl_spline_eval_deriv2(sy, ti, acc);
+        tr->s[i] = ti;
+        tr->x[i] = gsl_spline_eval(sx, ti, acc);
+        tr->y[i] = gsl_spline_eval(sy, ti, acc);
+        tr->curvature[i] = (x1 * y2 - y1 * x2) / pow(x1 * x1 + y1 * y1, 1.5);
+    }
+    if (s == CH_OK && !closed)
+        (*out)->length = len;
+    gsl_spline_free(sx);
+    gsl_spline_free(sy);
+    gsl_interp_accel_free(acc);
+    ch_free(t);
+    if (s != CH_OK && *out) {
+        ch_lap_track_free(*out);
+        *out = NULL;
+    }
+    return s;
+}
+
+static ch_status track_of_file(const char* path, double ds, ch_lap_track** out, ch_error* err) {
+    table tb;
+    ch_status s = read_table(path, &tb, err);
+    if (s != CH_OK)
+        return s;
+    s = tb.curvature ? track_of_curvature(path, &tb, ds, out, err)
+                     : track_of_points(path, &tb, ds, out, err);
+    table_free(&tb);
+    return s;
+}
+
+static ch_status fs_event(int which, double ds, ch_lap_track** out, ch_error* err) {
+    if (which == 0) {
+        int n = (int)floor(FS_ACCEL_LENGTH / ds + 1e-9) + 1;
+        ch_status s = track_alloc("fs-acceleration", n, FS_ACCEL_LENGTH / (n - 1), 0, out, err);
+        if (s != CH_OK)
+            return s;
+        memset((*out)->curvature, 0, (size_t)n * sizeof(double));
+        (*out)->standing_start = 1;
+        (*out)->n_sectors = 1;
+        (*out)->sector_end[0] = FS_ACCEL_LENGTH;
+        integrate_line(*out);
+        return CH_OK;
+    }
+    double len = 2 * CH_PI * FS_SKIDPAD_RADIUS;
+    int n = (int)ceil(len / ds);
+    ch_status s = track_alloc("fs-skidpad", n, len / n, 1, out, err);
+    if (s != CH_OK)
+        return s;
+    for (int i = 0; i < n; i++)
+        (*out)->curvature[i] = 1 / FS_SKIDPAD_RADIUS;
+    (*out)->steady = 1;
+    (*out)->n_sectors = 1;
+    (*out)->sector_end[0] = (*out)->length;
+    integrate_line(*out);
+    return CH_OK;
+}
+
+ch_status ch_lap_track_load(const char* name, ch_lap_line line, double ds, ch_lap_track** out,
+                            ch_error* err) {
+    *out = NULL;
+    if (!name || !(ds > 0) || !isfinite(ds))
+        return ch_error_set(err, CH_E_INVALID_ARG, NULL, 0, NULL, "a track and a positive step");
+    if (line == CH_LAP_LINE_MIN_CURVATURE)
+        return ch_error_set(err, CH_E_UNSUPPORTED, NULL, 0, NULL,
+                            "--line min-curvature is not built yet (use centre or given)");
+    for (int i = 0; i < N_TRACKS; i++) {
+        if (strcasecmp(name, tracks[i].name) != 0)
+            continue;
+        if (i >= N_CIRCUITS)
+            return fs_event(i - N_CIRCUITS, ds, out, err);
+        char path[CH_PATH_LEN + 64];
+        snprintf(path, sizeof path, "%s/tracks/%s%s.csv", ch_data_dir(), tracks[i].name,
+                 line == CH_LAP_LINE_GIVEN ? "_raceline" : "");
+        ch_status s = track_of_file(path, ds, out, err);
+        if (s == CH_OK)
+            snprintf((*out)->name, sizeof (*out)->name, "%s", tracks[i].name);
+        return s;
+    }
+    if (!strchr(name, '/') && !strchr(name, '.'))
+        return ch_error_set(err, CH_E_INVALID_ARG, NULL, 0, NULL,
+                            "--track is a built-in track (chassis lap --list) or a CSV file "
+                            "(got '%s')",
+                            name);
+    return track_of_file(name, ds, out, err);
+}
