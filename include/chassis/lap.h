@@ -183,7 +183,8 @@ typedef struct ch_lap_track_info {
 } ch_lap_track_info;
 CH_API const ch_lap_track_info* ch_lap_track_list(int* n);
 
-/// A track by built-in name or CSV file, resampled every ds [m] (> 0). A centre line
+/// A track by built-in name or CSV file, resampled in even steps of at most ds [m] (> 0),
+/// from its start to its end. A centre line
 /// `x_m,y_m[,w_tr_right_m,w_tr_left_m]` (closed when its end is within two of its mean spacings of
 /// its start, or a `# closed` / `# open` line says so), or a table `s_m,curvature_1pm`
 /// (closed unless `# open`). Returns CH_OK, CH_E_IO, CH_E_INVALID_INPUT (file, line and what

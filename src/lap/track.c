@@ -1,6 +1,6 @@
 // Tracks for the lap: the built-in circuits (data/tracks, its SOURCES.md), the Formula Student
 // events, a user's centre line `x_m,y_m[,w_tr_right_m,w_tr_left_m]` or a curvature table
-// `s_m,curvature_1pm`; resampled every ds along the line, with the curvature of a cubic
+// `s_m,curvature_1pm`; resampled in even steps of at most ds along the line, with the curvature of a cubic
 // spline through the points (periodic for a circuit; GSL's interpolation).
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_spline.h>
@@ -197,7 +197,7 @@ static ch_status read_table(const char* path, table* tb, ch_error* err) {
     return s;
 }
 
-// a curvature table: resampled every ds by linear interpolation in s
+// a curvature table: resampled in even steps by linear interpolation in s
 static ch_status track_of_curvature(const char* path, table* tb, double ds, ch_lap_track** out,
                                     ch_error* err) {
     for (int i = 1; i < tb->n; i++)
@@ -206,9 +206,11 @@ static ch_status track_of_curvature(const char* path, table* tb, double ds, ch_l
                                 "distances must increase (point %d)", i + 1);
     double len = tb->col[0][tb->n - 1] - tb->col[0][0];
     int closed = tb->closed != 0;
-    int n = (int)floor(len / ds + 1e-9) + (closed ? 0 : 1);
+    // whole steps from the start to the end (a closed one to the start again)
+    int n = closed ? (int)ceil(len / ds - 1e-9) : (int)ceil(len / ds - 1e-9) + 1;
     if (n < 2)
         return ch_error_set(err, CH_E_INVALID_INPUT, path, 0, "s_m", "shorter than two steps");
+    ds = len / (closed ? n : n - 1);
     ch_status s = track_alloc(path, n, ds, closed, out, err);
     if (s != CH_OK)
         return s;
@@ -275,11 +277,11 @@ static ch_status track_of_points(const char* path, table* tb, double ds, ch_lap_
             s = ch_error_gsl(err, gs, "track spline");
     }
     double len = t[np - 1];
-    int m = (int)floor(len / ds + 1e-9) + (closed ? 0 : 1);
+    int m = closed ? (int)ceil(len / ds - 1e-9) : (int)ceil(len / ds - 1e-9) + 1;
     if (s == CH_OK && m < 2)
         s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL, "shorter than two steps");
     if (s == CH_OK)
-        s = track_alloc(path, m, closed ? len / m : ds, closed, out, err);
+        s = track_alloc(path, m, len / (closed ? m : m - 1), closed, out, err);
     for (int i = 0; s == CH_OK && i < m; i++) {
         ch_lap_track* tr = *out;
         double ti = fmin(i * tr->ds, len);
@@ -290,8 +292,6 @@ static ch_status track_of_points(const char* path, table* tb, double ds, ch_lap_
         tr->y[i] = gsl_spline_eval(sy, ti, acc);
         tr->curvature[i] = (x1 * y2 - y1 * x2) / pow(x1 * x1 + y1 * y1, 1.5);
     }
-    if (s == CH_OK && !closed)
-        (*out)->length = len;
     gsl_spline_free(sx);
     gsl_spline_free(sy);
     gsl_interp_accel_free(acc);
