@@ -44,3 +44,7 @@ add_executable(bench_sim bench_sim.c)
 target_link_libraries(bench_sim PRIVATE chassis_static chassis_flags)
 target_compile_definitions(bench_sim PRIVATE
   CH_BENCH_TIR="${PROJECT_SOURCE_DIR}/tests/data/tires/MagicFormula61_Parameters.tir")
+
+# lap: the envelope at 30 speeds and a quasi-steady lap of Monza at 1 m (bench_lap [VEHICLE])
+add_executable(bench_lap bench_lap.c)
+target_link_libraries(bench_lap PRIVATE chassis_static chassis_flags)

@@ -22,6 +22,7 @@ static const cli_command after[] = {
 static const cli_extra extras[] = {
     {"ride", "weighting", "weighting --filter Wk|Wd|Wf|Wc|We|Wj --freq F1,F2,... [--json]",
      cli_ride_weighting},
+    {"lap", "--list", "--list [--json]", cli_lap_list},
 };
 
 const cli_extra* cli_extra_of(const char* id) {

@@ -37,6 +37,8 @@ COMMANDS = (
     ("simulate-brake-straight", ["simulate", "VEHICLE", "--manoeuvre", "brake-straight"]),
     ("simulate-single-track", ["simulate", "VEHICLE", "--manoeuvre", "step-steer", "--model",
                                "single-track"]),
+    ("envelope", ["envelope", "VEHICLE"]),
+    ("lap-monza", ["lap", "VEHICLE", "--track", "monza"]),
 )
 # (file name, command and options) of the tire commands, run from the source tree
 TIR61 = "data/tires/MagicFormula61_Parameters.tir"
