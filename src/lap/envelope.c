@@ -145,30 +145,26 @@ static double coast_ax(const ch_lap_model* m, double v, double ay, double grade,
 
 #define BISECTIONS 48
 
+// the last feasible ax between in (feasible) and out (not) at ay, by bisection
+static double bisect_ax(const ch_lap_model* m, double speed, double ay, double grade,
+                        double bank, double in, double out) {
+    for (int k = 0; k < BISECTIONS; k++) {
+        double mid = 0.5 * (in + out);
+        if (ch_lap_feasible(m, speed, mid, ay, grade, bank))
+            in = mid;
+        else
+            out = mid;
+    }
+    return in;
+}
+
 void ch_lap_ax_limits(const ch_lap_model* m, double speed, double ay, double grade, double bank,
                       double* ax_max, double* ax_min) {
     double a0 = coast_ax(m, speed, ay, grade, bank), hi = NAN, lo = NAN;
     if (ch_lap_feasible(m, speed, a0, ay, grade, bank)) {
         double span = 4 * m->gravity;
-        double in = a0, out = a0 + span;
-        for (int k = 0; k < BISECTIONS; k++) {
-            double mid = 0.5 * (in + out);
-            if (ch_lap_feasible(m, speed, mid, ay, grade, bank))
-                in = mid;
-            else
-                out = mid;
-        }
-        hi = in;
-        in = a0;
-        out = a0 - span;
-        for (int k = 0; k < BISECTIONS; k++) {
-            double mid = 0.5 * (in + out);
-            if (ch_lap_feasible(m, speed, mid, ay, grade, bank))
-                in = mid;
-            else
-                out = mid;
-        }
-        lo = in;
+        hi = bisect_ax(m, speed, ay, grade, bank, a0, a0 + span);
+        lo = bisect_ax(m, speed, ay, grade, bank, a0, a0 - span);
     }
     if (ax_max)
         *ax_max = hi;

@@ -121,7 +121,11 @@ ch_plot* ch_lap_plot_track(const ch_lap_result* r, ch_error* err) {
     return p;
 }
 
-ch_plot* ch_lap_plot_speed(const ch_lap_result* r, ch_error* err) {
+// a figure of one quantity of the lap's points against another (x_of, y_of), with the
+// envelope's boundaries at the lap's lowest and highest speeds when envelope is set
+static ch_plot* points_plot(const ch_lap_result* r, const char* title, const char* xlabel,
+                            const char* ylabel, double (*x_of)(const ch_lap_point*),
+                            double (*y_of)(const ch_lap_point*), int envelope, ch_error* err) {
     ch_plot* p = ch_plot_create(1, 1, err);
     if (!p)
         return NULL;
@@ -133,50 +137,21 @@ ch_plot* ch_lap_plot_speed(const ch_lap_result* r, ch_error* err) {
     }
     double* y = x + r->n;
     for (int i = 0; i < r->n; i++) {
-        x[i] = r->points[i].s;
-        y[i] = ch_kmh(r->points[i].speed);
-    }
-    ch_status s = ch_plot_set_title(p, "Speed along the lap", err);
-    if (s == CH_OK)
-        s = ch_plot_set_labels(p, 0, "distance [m]", "speed [km/h]", err);
-    if (s == CH_OK)
-        s = ch_plot_add_series(p, 0, x, y, (size_t)r->n, NULL, NULL, err);
-    ch_free(x);
-    if (s != CH_OK) {
-        ch_plot_free(p);
-        return NULL;
-    }
-    return p;
-}
-
-ch_plot* ch_lap_plot_gg_points(const ch_lap_result* r, ch_error* err) {
-    ch_plot* p = ch_plot_create(1, 1, err);
-    if (!p)
-        return NULL;
-    double* x = ch_malloc((size_t)r->n * 2 * sizeof(double));
-    if (!x) {
-        ch_plot_free(p);
-        ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
-        return NULL;
-    }
-    double* y = x + r->n;
-    for (int i = 0; i < r->n; i++) {
-        x[i] = r->points[i].ay / CH_G0;
-        y[i] = r->points[i].ax / CH_G0;
+        x[i] = x_of(&r->points[i]);
+        y[i] = y_of(&r->points[i]);
     }
     ch_plot_style dots = ch_plot_style_default();
     dots.line = CH_PLOT_LINE_NONE;
     dots.marker = CH_PLOT_MARKER_CIRCLE;
-    ch_status s = ch_plot_set_title(p, "The lap on the envelope", err);
+    ch_status s = ch_plot_set_title(p, title, err);
     if (s == CH_OK)
-        s = ch_plot_set_labels(p, 0, "lateral acceleration [g]", "longitudinal acceleration [g]",
-                               err);
+        s = ch_plot_set_labels(p, 0, xlabel, ylabel, err);
     if (s == CH_OK)
-        s = ch_plot_add_series(p, 0, x, y, (size_t)r->n, "lap", &dots, err);
+        s = ch_plot_add_series(p, 0, x, y, (size_t)r->n, envelope ? "lap" : NULL,
+                               envelope ? &dots : NULL, err);
     const ch_lap_envelope* e = r->envelope;
-    // the envelope at the lap's lowest and highest speeds
     double speeds[2] = {r->min_speed, r->max_speed};
-    for (int k = 0; k < 2 && s == CH_OK; k++) {
+    for (int k = 0; envelope && k < 2 && s == CH_OK; k++) {
         int best = 0;
         for (int j = 0; j < e->n_speeds; j++)
             if (fabs(e->speeds[j].speed - speeds[k]) < fabs(e->speeds[best].speed - speeds[k]))
@@ -191,6 +166,29 @@ ch_plot* ch_lap_plot_gg_points(const ch_lap_result* r, ch_error* err) {
         return NULL;
     }
     return p;
+}
+
+static double s_of(const ch_lap_point* q) {
+    return q->s;
+}
+static double kmh_of(const ch_lap_point* q) {
+    return ch_kmh(q->speed);
+}
+static double ay_g(const ch_lap_point* q) {
+    return q->ay / CH_G0;
+}
+static double ax_g(const ch_lap_point* q) {
+    return q->ax / CH_G0;
+}
+
+ch_plot* ch_lap_plot_speed(const ch_lap_result* r, ch_error* err) {
+    return points_plot(r, "Speed along the lap", "distance [m]", "speed [km/h]", s_of, kmh_of, 0,
+                       err);
+}
+
+ch_plot* ch_lap_plot_gg_points(const ch_lap_result* r, ch_error* err) {
+    return points_plot(r, "The lap on the envelope", "lateral acceleration [g]",
+                       "longitudinal acceleration [g]", ay_g, ax_g, 1, err);
 }
 
 ch_plot* ch_lap_plot_tornado(const ch_lap_result* r, ch_error* err) {
