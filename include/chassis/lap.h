@@ -187,7 +187,8 @@ CH_API const ch_lap_track_info* ch_lap_track_list(int* n);
 /// from its start to its end. A centre line
 /// `x_m,y_m[,w_tr_right_m,w_tr_left_m]` (closed when its end is within two of its mean spacings of
 /// its start, or a `# closed` / `# open` line says so), or a table `s_m,curvature_1pm`
-/// (closed unless `# open`). Returns CH_OK, CH_E_IO, CH_E_INVALID_INPUT (file, line and what
+/// (closed unless `# open`), or the cones of an autocross `x_m,y_m,side` (side left or blue,
+/// right or yellow; the line through the midpoints, docs/lap.md). Returns CH_OK, CH_E_IO, CH_E_INVALID_INPUT (file, line and what
 /// is wrong), CH_E_UNSUPPORTED (min-curvature). *out is new (ch_lap_track_free).
 CH_API ch_status ch_lap_track_load(const char* name_or_file, ch_lap_line line, double ds,
                                    ch_lap_track** out, ch_error* err);

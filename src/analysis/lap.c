@@ -75,7 +75,8 @@ static const ch_analysis_option options[] = {
     {.name = "track", .kind = CH_OPTION_TEXT, .metavar = "NAME|FILE", .set = set_track,
      .default_text = "monza",
      .help = "a built-in track (chassis lap --list) or a CSV file: a centre line "
-             "x_m,y_m[,w_tr_right_m,w_tr_left_m] or a table s_m,curvature_1pm"},
+             "x_m,y_m[,w_tr_right_m,w_tr_left_m], a table s_m,curvature_1pm or the cones of an "
+             "autocross x_m,y_m,side (left|blue, right|yellow)"},
     {.name = "line", .kind = CH_OPTION_CHOICE, .metavar = "centre|given|min-curvature",
      .offset = AT(line), .choices = lines, .n_choices = 3,
      .help = "the line driven: the centre line, the race line shipped with a built-in "

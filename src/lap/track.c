@@ -1,6 +1,7 @@
 // Tracks for the lap: the built-in circuits (data/tracks, its SOURCES.md), the Formula Student
-// events, a user's centre line `x_m,y_m[,w_tr_right_m,w_tr_left_m]` or a curvature table
-// `s_m,curvature_1pm`; resampled in even steps of at most ds along the line, with the curvature of a cubic
+// events, a user's centre line `x_m,y_m[,w_tr_right_m,w_tr_left_m]`, a curvature table
+// `s_m,curvature_1pm` or the cones of an autocross `x_m,y_m,side`; resampled in even steps
+// of at most ds along the line, with the curvature of a cubic
 // spline through the points (periodic for a circuit; GSL's interpolation).
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_spline.h>
@@ -137,6 +138,9 @@ static int parse_numbers(char* line, double* v) {
     return n;
 }
 
+static ch_status read_cones(const char* path, char* text, table* tb, ch_error* err);
+
+// a table of numbers, or (a first line naming `side`) the cones of an autocross
 static ch_status read_table(const char* path, table* tb, ch_error* err) {
     memset(tb, 0, sizeof *tb);
     tb->closed = -1;
@@ -144,6 +148,20 @@ static ch_status read_table(const char* path, table* tb, ch_error* err) {
     ch_status s = ch_read_file(path, 64u << 20, &text, NULL, err);
     if (s != CH_OK)
         return s;
+    const char* first = text + strspn(text, " \t\r\n");
+    size_t first_len = strcspn(first, "\n");
+    char head[256];
+    snprintf(head, sizeof head, "%.*s", (int)(first_len < 255 ? first_len : 255), first);
+    if (strstr(head, "side")) {
+        s = read_cones(path, text, tb, err);
+        ch_free(text);
+        if (s == CH_OK && tb->n < 3)
+            s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL,
+                             "a track needs at least 3 points (got %d)", tb->n);
+        if (s != CH_OK)
+            table_free(tb);
+        return s;
+    }
     int cap = 0, line_no = 0;
     char* save = NULL;
     for (char* line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
@@ -300,6 +318,90 @@ static ch_status track_of_points(const char* path, table* tb, double ds, ch_lap_
         ch_lap_track_free(*out);
         *out = NULL;
     }
+    return s;
+}
+
+// An autocross from its cones (FS Rules D 6: a course marked by cones, blue on the left and
+// yellow on the right): `x_m,y_m,side` with side `left` or `blue`, `right` or `yellow`, each
+// side's cones in driving order. The line is through the midpoints of each left cone and the
+// right cone nearest to it, in the order of the left cones; closed as a centre line is.
+static ch_status read_cones(const char* path, char* text, table* tb, ch_error* err) {
+    int cap = 0, nl = 0, nr = 0, line_no = 0;
+    double* cones = NULL; // x, y, side (0 left, 1 right) triples
+    ch_status s = CH_OK;
+    char* save = NULL;
+    for (char* line = strtok_r(text, "\n", &save); line && s == CH_OK;
+         line = strtok_r(NULL, "\n", &save)) {
+        line_no++;
+        const char* p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (!*p || *p == '\r' || *p == '#' || strstr(p, "side"))
+            continue;
+        char* end;
+        double x = strtod(p, &end), y = NAN;
+        if (end != p && *end == ',') {
+            p = end + 1;
+            y = strtod(p, &end);
+        }
+        if (end == p || *end != ',' || !isfinite(x) || !isfinite(y)) {
+            s = ch_error_set(err, CH_E_INVALID_INPUT, path, line_no, NULL,
+                             "expected x_m,y_m,side (left, right, blue or yellow)");
+            break;
+        }
+        p = end + 1;
+        while (*p == ' ')
+            p++;
+        int side = !strncasecmp(p, "left", 4) || !strncasecmp(p, "blue", 4)     ? 0
+                   : !strncasecmp(p, "right", 5) || !strncasecmp(p, "yellow", 6) ? 1
+                                                                                  : -1;
+        if (side < 0) {
+            s = ch_error_set(err, CH_E_INVALID_INPUT, path, line_no, "side",
+                             "left, right, blue or yellow (got '%s')", p);
+            break;
+        }
+        if (3 * (nl + nr + 1) > cap) {
+            cap = cap ? 2 * cap : 768;
+            double* grown = ch_realloc(cones, (size_t)cap * sizeof(double));
+            if (!grown) {
+                s = ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+                break;
+            }
+            cones = grown;
+        }
+        double* c = cones + 3 * (nl + nr);
+        c[0] = x;
+        c[1] = y;
+        c[2] = side;
+        side ? nr++ : nl++;
+    }
+    if (s == CH_OK && (nl < 3 || nr < 1))
+        s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, "side",
+                         "a course needs at least 3 left and 1 right cones (got %d and %d)", nl,
+                         nr);
+    if (s == CH_OK) {
+        tb->col[0] = ch_malloc((size_t)nl * sizeof(double));
+        tb->col[1] = ch_malloc((size_t)nl * sizeof(double));
+        if (!tb->col[0] || !tb->col[1])
+            s = ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
+    }
+    for (int i = 0; s == CH_OK && i < nl + nr; i++) {
+        const double* l = cones + 3 * i;
+        if (l[2] != 0)
+            continue;
+        const double* best = NULL;
+        for (int j = 0; j < nl + nr; j++) {
+            const double* r = cones + 3 * j;
+            if (r[2] == 1 && (!best || hypot(r[0] - l[0], r[1] - l[1]) <
+                                           hypot(best[0] - l[0], best[1] - l[1])))
+                best = r;
+        }
+        tb->col[0][tb->n] = 0.5 * (l[0] + best[0]);
+        tb->col[1][tb->n] = 0.5 * (l[1] + best[1]);
+        tb->n++;
+    }
+    tb->cols = 2;
+    ch_free(cones);
     return s;
 }
 

@@ -136,3 +136,45 @@ Test(lap_track, bad_files) {
                  CH_E_UNSUPPORTED);
     cr_expect(strstr(err.msg, "not built yet"), "%s", err.msg);
 }
+
+Test(lap_track, autocross_from_cones) {
+    // an oval of two 60 m straights and two half circles of 15 m, coned every 5 m 1.5 m
+    // either side of its centre line (blue left, yellow right): the line through the
+    // midpoints is the centre line, closed, 2 L + 2 pi R long (to 0.5 %: the chords)
+    const double L = 60, R = 15, per = 2 * L + 2 * CH_PI * R;
+    int n = (int)(per / 5);
+    size_t size = (size_t)n * 2 * 48 + 32;
+    char* text = malloc(size);
+    size_t used = (size_t)snprintf(text, size, "x_m,y_m,side\n");
+    for (int side = 0; side < 2; side++)
+        for (int i = 0; i < n; i++) {
+            double s = i * per / n + side, x, y, a;
+            if (s < L) {
+                x = s, y = 0, a = 0;
+            } else if (s < L + CH_PI * R) {
+                a = (s - L) / R, x = L + R * sin(a), y = R - R * cos(a);
+            } else if (s < 2 * L + CH_PI * R) {
+                x = L - (s - L - CH_PI * R), y = 2 * R, a = CH_PI;
+            } else {
+                a = CH_PI + (s - 2 * L - CH_PI * R) / R, x = R * sin(a), y = R - R * cos(a);
+            }
+            double off = side ? -1.5 : 1.5;
+            used += (size_t)snprintf(text + used, size - used, "%.6f,%.6f,%s\n",
+                                     x - off * sin(a), y + off * cos(a), side ? "yellow" : "blue");
+        }
+    const char* path = temp_file(0, text);
+    free(text);
+    ch_lap_track* t = NULL;
+    ch_error err;
+    ch_error_clear(&err);
+    CH_ASSERT_OK(ch_lap_track_load(path, CH_LAP_LINE_CENTRE, 1.0, &t, &err), &err);
+    cr_expect(t->closed);
+    CH_EXPECT_REL(t->length, per, 5e-3, "length of the course");
+    ch_lap_track_free(t);
+    const char* bad = temp_file(1, "x_m,y_m,side\n0,0,blue\n1,0,red\n");
+    cr_expect_eq(ch_lap_track_load(bad, CH_LAP_LINE_CENTRE, 1.0, &t, &err), CH_E_INVALID_INPUT);
+    cr_expect_eq(err.line, 3);
+    cr_expect(strstr(err.msg, "left, right, blue or yellow"), "%s", err.msg);
+    unlink(path);
+    unlink(bad);
+}
