@@ -1,0 +1,99 @@
+// The envelope and lap commands as users run them: the track list, the CSV's columns, the
+// JSON's keys, and the errors (not built yet, a bad track file, a vehicle it does not apply to).
+#include "ch_test.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+CH_TEST_SUITE(lap_cli);
+
+static int run(const char* args, char** out, char** err) {
+    int rc = ch_test_run_cli(args, out, err);
+    cr_assert_geq(rc, 0, "could not run chassis %s", args);
+    return rc;
+}
+
+Test(lap_cli, list_names_the_tracks) {
+    char *out, *err;
+    cr_expect_eq(run("lap --list", &out, &err), 0);
+    const char* names[] = {"monza", "spa", "silverstone", "hockenheim", "fs-acceleration",
+                           "fs-skidpad"};
+    for (int i = 0; i < 6; i++)
+        cr_expect(strstr(out, names[i]), "%s listed:\n%s", names[i], out);
+    free(out);
+    free(err);
+}
+
+Test(lap_cli, json_keys_and_csv_columns) {
+    char *out, *err;
+    char csv[64];
+    snprintf(csv, sizeof csv, "/tmp/chassis-lap-cli-%d.csv", (int)getpid());
+    char args[160];
+    snprintf(args, sizeof args, "lap saloon-a --track fs-skidpad --json --csv %s", csv);
+    cr_assert_eq(run(args, &out, &err), 0, "%s", err);
+    const char* keys[] = {"track", "length_m", "lap_time_s", "sectors/0/from_m",
+                          "sectors/0/to_m", "sectors/0/time_s", "max_speed_kmh",
+                          "min_speed_kmh", "full_throttle_percent", "braking_percent",
+                          "fuel_l", "sensitivities/0/key", "sensitivities/0/per_unit",
+                          "sensitivities/0/lap_time_change_s", "inputs/mass_kg"};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        cr_expect(ch_test_json_has(out, keys[i]), "%s in the JSON", keys[i]);
+    cr_expect(!ch_test_json_has(out, "energy_kWh"), "no energy for an engine");
+    char* text = ch_test_read_file(csv);
+    cr_assert(text);
+    cr_expect(strncmp(text, "s_m,x_m,y_m,curvature_1pm,speed_kmh,ax_mps2,ay_mps2,gear\n",
+                      strlen("s_m,x_m,y_m,curvature_1pm,speed_kmh,ax_mps2,ay_mps2,gear\n")) == 0,
+              "header: %.80s", text);
+    free(text);
+    unlink(csv);
+    free(out);
+    free(err);
+    cr_assert_eq(run("envelope small-car-ev --speeds 50,100 --json", &out, &err), 0, "%s", err);
+    const char* env_keys[] = {"speeds/1/speed_kmh", "speeds/1/max_lateral_acc_mps2",
+                              "speeds/1/max_acc_mps2", "speeds/1/max_dec_mps2",
+                              "speeds/1/points/0/ax_mps2", "speeds/1/points/0/ay_mps2",
+                              "inputs/brake_fraction_front"};
+    for (size_t i = 0; i < sizeof env_keys / sizeof env_keys[0]; i++)
+        cr_expect(ch_test_json_has(out, env_keys[i]), "%s in the JSON", env_keys[i]);
+    CH_EXPECT_REL(ch_test_json_number(out, "speeds/1/speed_kmh"), 100, 1e-12, "the speed asked");
+    free(out);
+    free(err);
+}
+
+Test(lap_cli, errors) {
+    char *out, *err;
+    cr_expect_eq(run("lap saloon-a --method ocp", &out, &err), 2);
+    cr_expect(strstr(err, "--method ocp is not built yet"), "%s", err);
+    cr_expect_eq(out[0], '\0');
+    free(out);
+    free(err);
+    cr_expect_eq(run("lap saloon-a --line min-curvature", &out, &err), 2);
+    cr_expect(strstr(err, "min-curvature is not built yet"), "%s", err);
+    free(out);
+    free(err);
+    char path[64], args[160];
+    snprintf(path, sizeof path, "/tmp/chassis-lap-cli-bad-%d.csv", (int)getpid());
+    FILE* f = fopen(path, "w");
+    cr_assert(f);
+    fputs("x_m,y_m\n0,0\n10,oops\n20,0\n", f);
+    fclose(f);
+    snprintf(args, sizeof args, "lap saloon-a --track %s --json", path);
+    cr_expect_eq(run(args, &out, &err), 3);
+    char line[96];
+    snprintf(line, sizeof line, "%s:3:", path);
+    cr_expect(strstr(err, line) && strstr(err, "not a number"), "%s", err);
+    cr_expect_eq(out[0], '\0', "no half-written output");
+    unlink(path);
+    free(out);
+    free(err);
+    cr_expect_eq(run("envelope motorcycle", &out, &err), 1);
+    cr_expect(strstr(err, "single-track"), "%s", err);
+    free(out);
+    free(err);
+    cr_expect_eq(run("envelope saloon-a --speeds 100,50", &out, &err), 2);
+    cr_expect(strstr(err, "increasing"), "%s", err);
+    free(out);
+    free(err);
+}
