@@ -140,28 +140,9 @@ static int parse_numbers(char* line, double* v) {
 
 static ch_status read_cones(const char* path, char* text, table* tb, ch_error* err);
 
-// a table of numbers, or (a first line naming `side`) the cones of an autocross
-static ch_status read_table(const char* path, table* tb, ch_error* err) {
-    memset(tb, 0, sizeof *tb);
-    tb->closed = -1;
-    char* text = NULL;
-    ch_status s = ch_read_file(path, 64u << 20, &text, NULL, err);
-    if (s != CH_OK)
-        return s;
-    const char* first = text + strspn(text, " \t\r\n");
-    size_t first_len = strcspn(first, "\n");
-    char head[256];
-    snprintf(head, sizeof head, "%.*s", (int)(first_len < 255 ? first_len : 255), first);
-    if (strstr(head, "side")) {
-        s = read_cones(path, text, tb, err);
-        ch_free(text);
-        if (s == CH_OK && tb->n < 3)
-            s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL,
-                             "a track needs at least 3 points (got %d)", tb->n);
-        if (s != CH_OK)
-            table_free(tb);
-        return s;
-    }
+// the numbers of a table, a row a line
+static ch_status read_numbers(const char* path, char* text, table* tb, ch_error* err) {
+    ch_status s = CH_OK;
     int cap = 0, line_no = 0;
     char* save = NULL;
     for (char* line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
@@ -191,13 +172,12 @@ static ch_status read_table(const char* path, table* tb, ch_error* err) {
         tb->cols = k;
         if (tb->n == cap) {
             cap = cap ? 2 * cap : 1024;
-            for (int c = 0; c < 2; c++) {
+            for (int c = 0; c < 2 && s == CH_OK; c++) {
                 double* grown = ch_realloc(tb->col[c], (size_t)cap * sizeof(double));
-                if (!grown) {
+                if (!grown)
                     s = ch_error_set(err, CH_E_NOMEM, NULL, 0, NULL, "out of memory");
-                    break;
-                }
-                tb->col[c] = grown;
+                else
+                    tb->col[c] = grown;
             }
             if (s != CH_OK)
                 break;
@@ -206,6 +186,21 @@ static ch_status read_table(const char* path, table* tb, ch_error* err) {
         tb->col[1][tb->n] = v[1];
         tb->n++;
     }
+    return s;
+}
+
+// a table of numbers, or (a first line naming `side`) the cones of an autocross
+static ch_status read_table(const char* path, table* tb, ch_error* err) {
+    memset(tb, 0, sizeof *tb);
+    tb->closed = -1;
+    char* text = NULL;
+    ch_status s = ch_read_file(path, 64u << 20, &text, NULL, err);
+    if (s != CH_OK)
+        return s;
+    const char* first = text + strspn(text, " \t\r\n");
+    int cones = strcspn(first, "\n") > 0 && strstr(first, "side") &&
+                strstr(first, "side") < first + strcspn(first, "\n");
+    s = cones ? read_cones(path, text, tb, err) : read_numbers(path, text, tb, err);
     ch_free(text);
     if (s == CH_OK && tb->n < 3)
         s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL,
