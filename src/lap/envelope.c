@@ -290,8 +290,8 @@ double ch_lap_envelope_at(const ch_lap_envelope* e, double speed, double ay, dou
     const ch_lap_envelope_speed* s1 = e->n_speeds > 1 ? &e->speeds[k + 1] : s0;
     double ay_max = (1 - f) * s0->ay_max + f * s1->ay_max;
     double u = ay_max > 0 ? fabs(ay) / ay_max : 1.0;
-    if (u > 1)
-        u = 1;
+    if (!(u <= 1))
+        u = 1; // beyond the limit (or not a number): the limit's own accelerations
     double a0, d0, a1, d1;
     limits_at_speed(s0, u, &a0, &d0);
     limits_at_speed(s1, u, &a1, &d1);

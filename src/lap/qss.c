@@ -74,6 +74,9 @@ ch_status ch_lap_qss(const ch_lap_envelope* e, const ch_lap_track* t, ch_lap_pro
     double ds = t->ds;
     int start = 0;
     for (int i = 0; i < n; i++) {
+        if (!isfinite(t->curvature[i]))
+            return ch_error_set(err, CH_E_INVALID_ARG, NULL, 0, NULL,
+                                "lap: the curvature at %.1f m is not a number", t->s[i]);
         p->v_corner[i] = corner_speed(e, t->curvature[i]);
         if (p->v_corner[i] < p->v_corner[start])
             start = i;

@@ -90,9 +90,13 @@ static void integrate_line(ch_lap_track* t) {
 
 ch_status ch_lap_track_from_curvature(const char* name, const double* curvature, int n,
                                       double ds, int closed, ch_lap_track** out, ch_error* err) {
-    if (n < 2 || !(ds > 0))
+    if (n < 2 || !(ds > 0) || !isfinite(ds))
         return ch_error_set(err, CH_E_INVALID_ARG, NULL, 0, NULL,
                             "a track of at least 2 points with a positive spacing");
+    for (int i = 0; i < n; i++)
+        if (!isfinite(curvature[i]))
+            return ch_error_set(err, CH_E_INVALID_ARG, NULL, 0, NULL,
+                                "the curvature of point %d is not a number", i + 1);
     ch_status s = track_alloc(name, n, ds, closed, out, err);
     if (s != CH_OK)
         return s;
@@ -152,7 +156,12 @@ static ch_status read_numbers(const char* path, char* text, table* tb, ch_error*
             p++;
         if (!*p || *p == '\r')
             continue;
-        if (*p == '#' || (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z')) {
+        int word = (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z');
+        if (word && tb->n > 0) {
+            s = ch_error_set(err, CH_E_INVALID_INPUT, path, line_no, NULL, "not a number");
+            break;
+        }
+        if (*p == '#' || word) {
             if (strstr(p, "curvature"))
                 tb->curvature = 1;
             if (strstr(p, "# closed"))
@@ -304,6 +313,10 @@ static ch_status track_of_points(const char* path, table* tb, double ds, ch_lap_
         tr->x[i] = gsl_spline_eval(sx, ti, acc);
         tr->y[i] = gsl_spline_eval(sy, ti, acc);
         tr->curvature[i] = (x1 * y2 - y1 * x2) / pow(x1 * x1 + y1 * y1, 1.5);
+        if (!isfinite(tr->curvature[i]) || !isfinite(tr->x[i]) || !isfinite(tr->y[i]))
+            s = ch_error_set(err, CH_E_INVALID_INPUT, path, 0, NULL,
+                             "the line turns back on itself near %.1f m (a cusp): no curvature",
+                             ti);
     }
     gsl_spline_free(sx);
     gsl_spline_free(sy);

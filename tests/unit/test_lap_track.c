@@ -126,6 +126,13 @@ Test(lap_track, bad_files) {
     cr_expect_eq(ch_lap_track_load(short_one, CH_LAP_LINE_CENTRE, 1.0, &t, &err),
                  CH_E_INVALID_INPUT);
     cr_expect(strstr(err.msg, "at least 3 points"), "%s", err.msg);
+    const char* nan_mid = temp_file(3, "x_m,y_m\n0,0\nnan,1\n2,0\n3,1\n");
+    cr_expect_eq(ch_lap_track_load(nan_mid, CH_LAP_LINE_CENTRE, 1.0, &t, &err),
+                 CH_E_INVALID_INPUT);
+    cr_expect_eq(err.line, 3, "a word after the numbers is not a header (line %d)", err.line);
+    const char* cusp = temp_file(3, "x_m,y_m\n0,0\n10,0\n0,0.0000000001\n");
+    cr_expect_eq(ch_lap_track_load(cusp, CH_LAP_LINE_CENTRE, 1.0, &t, &err), CH_E_INVALID_INPUT);
+    cr_expect(strstr(err.msg, "cusp"), "%s", err.msg);
     unlink(bad);
     cr_expect_eq(ch_lap_track_load("/nonexistent/track.csv", CH_LAP_LINE_CENTRE, 1.0, &t, &err),
                  CH_E_IO);
@@ -177,4 +184,46 @@ Test(lap_track, autocross_from_cones) {
     cr_expect(strstr(err.msg, "left, right, blue or yellow"), "%s", err.msg);
     unlink(path);
     unlink(bad);
+}
+
+Test(lap_track, random_lines_never_crash) {
+    // random polygons of 3 to 9 points (repeats, collinear runs and near-cusps among them):
+    // a track and a lap, or one error; never a crash, a NaN or a hang
+    ch_vehicle* v = ch_test_vehicle("small-car-a", NULL, 0);
+    ch_lap_model m;
+    ch_error err;
+    ch_error_clear(&err);
+    CH_ASSERT_OK(ch_lap_model_build(v, 0, &m, &err), &err);
+    ch_vehicle_free(v);
+    ch_lap_envelope* e = NULL;
+    CH_ASSERT_OK(ch_lap_envelope_for_lap(&m, "random", &e, &err), &err);
+    unsigned seed = 12345;
+    char text[1024];
+    for (int run = 0; run < 150; run++) {
+        seed = seed * 1103515245u + 12345u;
+        int n = 3 + (int)(seed >> 16) % 7;
+        size_t used = (size_t)snprintf(text, sizeof text, "x_m,y_m\n");
+        for (int i = 0; i < n; i++) {
+            seed = seed * 1103515245u + 12345u;
+            int x = (int)(seed >> 16) % 5 * 40, y = (int)(seed >> 8) % 5 * 40;
+            used += (size_t)snprintf(text + used, sizeof text - used, "%d,%d\n", x, y);
+        }
+        const char* path = temp_file(2, text);
+        ch_lap_track* t = NULL;
+        ch_status s = ch_lap_track_load(path, CH_LAP_LINE_CENTRE, 2.0, &t, &err);
+        cr_expect(s == CH_OK || s == CH_E_INVALID_INPUT, "%s: %s", text, err.msg);
+        if (s != CH_OK)
+            continue;
+        ch_lap_profile p;
+        CH_ASSERT_OK(ch_lap_profile_alloc(t->n, &p, &err), &err);
+        s = ch_lap_qss(e, t, &p, &err);
+        cr_expect(s == CH_OK || s == CH_E_NO_SOLUTION, "%s: %s", text, err.msg);
+        if (s == CH_OK)
+            cr_expect(isfinite(p.time) && p.time > 0, "%s: lap time %g", text, p.time);
+        ch_lap_profile_free(&p);
+        ch_lap_track_free(t);
+        ch_gsl_error_clear();
+    }
+    unlink(temp_file(2, ""));
+    ch_lap_envelope_free(e);
 }
