@@ -88,7 +88,7 @@ static const ch_figure_def figures[] = {
 #define AT(member) offsetof(ch_lap_envelope_opts, member)
 static const ch_analysis_option options[] = {
     {.name = "speeds", .kind = CH_OPTION_TEXT, .metavar = "LIST", .set = set_speeds,
-     .default_text = "every 20 km/h to the top speed",
+     .default_text = "every 20 km/h to the top speed", .example = "50,100,150",
      .help = "the speeds of the envelope, km/h, increasing, comma-separated"},
     {.name = "grade", .kind = CH_OPTION_QUANTITY, .metavar = "GRADE", .offset = AT(grade),
      .dim = CH_DIM_NONE, .min = -0.3, .max = 0.3, .help = "road grade (tan of the slope, > 0 uphill)"},
