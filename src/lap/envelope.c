@@ -172,13 +172,30 @@ void ch_lap_ax_limits(const ch_lap_model* m, double speed, double ay, double gra
         *ax_min = lo;
 }
 
+// feasible at ay with no longitudinal tire force
+static int holds(const ch_lap_model* m, double speed, double ay, double grade, double bank) {
+    return ch_lap_feasible(m, speed, coast_ax(m, speed, ay, grade, bank), ay, grade, bank);
+}
+
+// The edge of the feasible lateral accelerations that holds from ay = 0: a scan in steps of
+// g/20 for the first that does not hold (on a bank, or with a wheel lifting, feasibility need
+// not be monotonic in ay), then bisection in that step.
 double ch_lap_ay_limit(const ch_lap_model* m, double speed, double grade, double bank) {
-    double in = 0, out = 4 * m->gravity;
-    if (!ch_lap_feasible(m, speed, coast_ax(m, speed, 0, grade, bank), 0, grade, bank))
+    if (!holds(m, speed, 0, grade, bank))
         return NAN;
+    double step = 0.05 * m->gravity, in = 0, out = NAN;
+    for (int k = 1; k <= 80; k++) {
+        if (!holds(m, speed, k * step, grade, bank)) {
+            out = k * step;
+            break;
+        }
+        in = k * step;
+    }
+    if (isnan(out))
+        return in;
     for (int k = 0; k < BISECTIONS; k++) {
         double mid = 0.5 * (in + out);
-        if (ch_lap_feasible(m, speed, coast_ax(m, speed, mid, grade, bank), mid, grade, bank))
+        if (holds(m, speed, mid, grade, bank))
             in = mid;
         else
             out = mid;
@@ -209,13 +226,22 @@ ch_status ch_lap_envelope_compute(const ch_lap_model* m, const double* speeds, i
             return ch_error_set(err, CH_E_NO_SOLUTION, NULL, 0, NULL,
                                 "envelope: the tires cannot hold the vehicle at %.1f km/h",
                                 v * CH_KMH_PER_MPS);
-        for (int j = 0; j < na; j++) {
-            double ay = e->ay_max * j / (na - 1);
-            if (j == na - 1) {
-                e->acc[j] = e->dec[j] = coast_ax(m, v, e->ay_max, grade, bank);
-            } else {
-                ch_lap_ax_limits(m, v, ay, grade, bank, &e->acc[j], &e->dec[j]);
+        // the boundary's samples; where one cannot be held (feasibility not monotonic in ay,
+        // on a steep bank or with a wheel lifting) the limit comes down to the sample before
+        for (int tries = 0; tries < 8; tries++) {
+            int bad = -1;
+            for (int j = 0; j < na && bad < 0; j++) {
+                double ay = e->ay_max * j / (na - 1);
+                if (j == na - 1)
+                    e->acc[j] = e->dec[j] = coast_ax(m, v, e->ay_max, grade, bank);
+                else
+                    ch_lap_ax_limits(m, v, ay, grade, bank, &e->acc[j], &e->dec[j]);
+                if (isnan(e->acc[j]))
+                    bad = j;
             }
+            if (bad < 1)
+                break;
+            e->ay_max = e->ay_max * (bad - 1 + 0.5) / (na - 1);
         }
         e->ax_max = e->acc[0];
         e->ax_min = e->dec[0];
