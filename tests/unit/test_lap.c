@@ -331,3 +331,31 @@ Test(lap, sensitivities_against_rerun_laps) {
     ch_lap_result_free(r);
     ch_vehicle_free(v);
 }
+
+Test(lap, steep_banks_give_a_whole_boundary) {
+    // on a 30 deg bank either way feasibility is not monotonic in ay (a wheel lifts, the
+    // road holds or pushes); every sample of the boundary is still one that holds
+    ch_vehicle* v = ch_test_vehicle("van", NULL, 0);
+    for (int sign = -1; sign <= 1; sign += 2) {
+        ch_lap_envelope_opts o = ch_lap_envelope_opts_default();
+        o.bank = sign * 30 * CH_RAD_PER_DEG;
+        ch_lap_envelope* e = NULL;
+        ch_error err;
+        ch_error_clear(&err);
+        CH_ASSERT_OK(ch_lap_envelope_analyze(v, &o, &e, &err), &err);
+        for (int k = 0; k < e->n_speeds; k++)
+            for (int i = 0; i < e->speeds[k].n_points; i++) {
+                const ch_lap_envelope_speed* s = &e->speeds[k];
+                cr_expect(isfinite(s->point_ax[i]), "bank %d: %g km/h point %d", sign * 30,
+                          ch_kmh(s->speed), i);
+                // (the bisections' last feasible points; the tips at ay_max are the coasting
+                // point of a bisection in ay)
+                cr_expect(ch_lap_feasible(&e->model, s->speed, s->point_ax[i], s->point_ay[i], 0,
+                                          o.bank) ||
+                              fabs(s->point_ay[i]) >= s->ay_max * (1 - 1e-12),
+                          "bank %d: %g km/h point %d holds", sign * 30, ch_kmh(s->speed), i);
+            }
+        ch_lap_envelope_free(e);
+    }
+    ch_vehicle_free(v);
+}
