@@ -152,7 +152,8 @@ static const ch_output_field sens_fields[] = {
     {.key = "per_unit", .kind = CH_OUT_STRING, .offset = offsetof(SEN, per_unit),
      .flags = CH_OUT_POINTER, .doc = "by how much"},
     {.key = "lap_time_change_s", .offset = offsetof(SEN, change), .dim = CH_DIM_TIME,
-     .decimals = CH_DEC(3), .doc = "change of the lap time"},
+     .decimals = CH_DEC(3), .flags = CH_OUT_GRID,
+     .doc = "change of the lap time (a difference of two laps: to 1e-9 s)"},
 };
 static const ch_output_table sens_table = CH_OUTPUT_TABLE(
     "lap.sensitivities[]", "the lap time's change for one change of the vehicle", sens_fields);
