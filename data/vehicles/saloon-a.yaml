@@ -57,6 +57,17 @@ axles:
     roll_steer: {value: -0.06, assumed: "MacPherson strut with the steering rack behind the axle: toe-out in bump of about 4.4 deg/m (production cars: about 2-10 deg/m), so -0.06 rad per rad of body roll over the half track: roll understeer"}
     compliance_steer: {value: -0.05 deg/kN, assumed: "lateral-force toe-out of the wheel-carrier bushings with the rack held (front axles of cars: a few hundredths of a degree per kN, toward understeer); the steering system itself is in steering_compliance"}
     roll_camber: {value: 0.8, assumed: "MacPherson strut: the wheel leans with about 0.8 of the body roll (its camber gain in bump recovers little)"}
+    hardpoints:
+      assumed: "representative MacPherson strut, not from the book: the lower arm's pivot axis fore and aft and level (no anti-dive, as the file's 0), its front-view line and the normal to the strut through the top mount meeting 3.9 m inboard of the contact patch and 400 mm up, for the file's 80 mm roll centre and its roll_camber 0.8 (0.26 rad/m over the 780 mm half track); kingpin inclination about 12 deg from the lower ball joint to the top mount, scrub about 35 mm, the axis inclined back for the file's 25 mm trail; the steering arm 150 mm behind the axis at 19 deg; the tie rod's inner end set for the file's roll_steer -0.06 (toe-out in bump about 4.4 deg/m)"
+      kind: macpherson
+      lower_front: {unit: mm, values: [-100, 350, 147]}
+      lower_rear: {unit: mm, values: [250, 350, 147]}
+      lower_outer: {unit: mm, values: [-13, 720, 120]}
+      strut_top: {unit: mm, values: [50, 600, 680]}
+      strut_lower: {unit: mm, values: [14, 624, 360]}
+      tie_rod_inner: {unit: mm, values: [142, 330, 195.8]}
+      tie_rod_outer: {unit: mm, values: [142, 658, 180]}
+      wheel_centre: {unit: mm, values: [0, 780, 306]}
     tire: &saloon_a_tire
       assumed: "205/55 R16 touring tire at about 2.3 bar"
       size: "205/55 R16"

@@ -29,5 +29,6 @@
 #include "chassis/brake.h"
 #include "chassis/output.h"
 #include "chassis/analysis.h"
+#include "chassis/susp.h"
 
 #endif

@@ -34,6 +34,7 @@
 #include "chassis/base.h"
 #include "chassis/json.h"
 #include "chassis/plot.h"
+#include "chassis/susp_hardpoints.h"
 #include "chassis/tire.h"
 #include "chassis/units.h"
 
@@ -196,6 +197,7 @@ typedef struct ch_axle {
     double brake_pad_friction;  // [-] friction coefficient of the pads
     double brake_factor;        // C* [-] friction force per piston force (2 mu_p for a disc)
     double brake_disc_mass;     // [kg] mass of one disc or drum that takes the heat
+    ch_susp_hardpoints hardpoints; // the suspension's joints (present 0: not given)
 } ch_axle;
 
 /// Aerodynamic coefficients (G&M 21.1), referred to the frontal area S and, for moments, to
@@ -500,7 +502,7 @@ typedef enum ch_category {
     CH_CAT_O1, CH_CAT_O2, CH_CAT_O3, CH_CAT_O4, CH_CAT_L3, CH_CAT_OTHER
 } ch_category;
 
-#define CH_FILLED_WORDS 432 // one bit per 4 bytes of a ch_vehicle's parameters
+#define CH_FILLED_WORDS 464 // one bit per 4 bytes of a ch_vehicle's parameters
 
 typedef struct ch_vehicle {
     char name[CH_NAME_LEN];

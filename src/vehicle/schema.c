@@ -222,6 +222,74 @@ static SCHEMA(damper_table_schema, "damper_table",
               "A damper's force-velocity table (dynamometer curve), per side at the wheel.",
               damper_table_fields);
 
+//---------------------------------- suspension hardpoints ---------------------------------------
+
+static const char* const susp_kind_names[] = {"double-wishbone", "macpherson", NULL};
+static const char* const susp_arm_names[] = {"lower", "upper", NULL};
+
+#define BUSHING(i, k, d, text, def) \
+    NUM(ch_susp_hardpoints, bushing[i], k, d, "", text, DEF(def), GT(0), LE(1e10))
+static const ch_field susp_bushing_fields[] = {
+    BUSHING(0, "x", CH_DIM_STIFFNESS, "translational stiffness along x (assumed: 1 kN/mm, "
+            "the axial rate of a rubber arm bushing whose axis runs fore and aft)", 1e6),
+    BUSHING(1, "y", CH_DIM_STIFFNESS, "translational stiffness along y (assumed: 5 kN/mm, a "
+            "car arm bushing's radial rate, 2-10 kN/mm)", 5e6),
+    BUSHING(2, "z", CH_DIM_STIFFNESS, "translational stiffness along z (assumed: 5 kN/mm, radial)",
+            5e6),
+    BUSHING(3, "rx", CH_DIM_ROT_STIFFNESS, "rotational stiffness about x (assumed: 10 N m/deg, "
+            "the torsional rate about a fore-and-aft bushing axis)", 573),
+    BUSHING(4, "ry", CH_DIM_ROT_STIFFNESS, "rotational stiffness about y (assumed: 100 N m/deg, "
+            "conical)", 5730),
+    BUSHING(5, "rz", CH_DIM_ROT_STIFFNESS, "rotational stiffness about z (assumed: 100 N m/deg, "
+            "conical)", 5730),
+};
+#undef BUSHING
+static SCHEMA(susp_bushing_schema, "bushing",
+              "The linear stiffnesses of each inner bushing of the arms, in vehicle axes "
+              "(x forward, y left, z up), six per bushing (G&M 25.13).",
+              susp_bushing_fields);
+
+#define POINT(m, k, text) \
+    ARRAY(ch_susp_hardpoints, m.p, m.n, k, CH_DIM_LENGTH, "", \
+          text ": [x, y, z], x behind the unit's reference point, y left, z above the ground", \
+          OPTIONAL, GE(-20), LE(50))
+static const ch_field susp_hardpoint_fields[] = {
+    ENUM(ch_susp_hardpoints, kind, "kind", susp_kind_names,
+         "double-wishbone or macpherson (multi-link, trailing arms, twist beams and solid axles "
+         "are not built yet)", REQ),
+    POINT(upper_front, "upper_front", "double wishbone: the upper arm's front inner pivot"),
+    POINT(upper_rear, "upper_rear", "double wishbone: the upper arm's rear inner pivot"),
+    POINT(upper_outer, "upper_outer", "double wishbone: the upper ball joint on the upright"),
+    POINT(lower_front, "lower_front", "the lower arm's front inner pivot"),
+    POINT(lower_rear, "lower_rear", "the lower arm's rear inner pivot"),
+    POINT(lower_outer, "lower_outer", "the lower ball joint on the upright"),
+    POINT(tie_rod_inner, "tie_rod_inner", "the tie rod's inner joint (at the rack, or on the body "
+          "for a rear toe link), moving along y with the rack"),
+    POINT(tie_rod_outer, "tie_rod_outer", "the tie rod's outer joint on the upright"),
+    POINT(strut_top, "strut_top", "MacPherson: the strut's top mount on the body"),
+    POINT(strut_lower, "strut_lower", "MacPherson: a point of the strut's axis on the upright (the "
+          "lower spring seat); the axis runs through it and strut_top"),
+    POINT(spring_body, "spring_body", "double wishbone: the spring's mount on the body"),
+    POINT(spring_arm, "spring_arm", "double wishbone: the spring's mount on its arm"),
+    ENUM(ch_susp_hardpoints, spring_on, "spring_on", susp_arm_names,
+         "double wishbone: the arm that carries the spring, lower or upper", DEF(CH_SUSP_LOWER_ARM)),
+    POINT(damper_body, "damper_body", "double wishbone: the damper's mount on the body (the "
+          "spring's when absent)"),
+    POINT(damper_arm, "damper_arm", "double wishbone: the damper's mount on its arm (the spring's "
+          "when absent)"),
+    ENUM(ch_susp_hardpoints, damper_on, "damper_on", susp_arm_names,
+         "double wishbone: the arm that carries the damper", DEF(CH_SUSP_LOWER_ARM)),
+    POINT(wheel_centre, "wheel_centre", "the wheel centre; the spindle's axis follows from the "
+          "axle's camber and toe"),
+    GROUP("bushing", susp_bushing_schema, "the arms' inner bushings", OPTIONAL),
+};
+#undef POINT
+static SCHEMA(susp_hardpoint_schema, "hardpoints",
+              "The suspension's joints of the left wheel (the right wheel is its mirror image), "
+              "from which `chassis suspension` computes the kinematics and compliance "
+              "(docs/suspension.md).",
+              susp_hardpoint_fields);
+
 static const ch_field axle_fields[] = {
     STR(ch_axle, name, "name", "axle name (front and rear by default for two axles, else axle1, axle2, ...)", OPTIONAL),
     NUM(ch_axle, position, "position", CH_DIM_LENGTH, "x",
@@ -303,6 +371,9 @@ static const ch_field axle_fields[] = {
     BOOL(ch_axle, twin, "twin", "twin tires on each side", DEF(0)),
     SUB(ch_axle, tire, "tire", tire_schema, "the tires of this axle", REQ),
     GROUP("brake", axle_brake_schema, "the brakes of this axle", OPTIONAL),
+    SUB(ch_axle, hardpoints, "hardpoints", susp_hardpoint_schema,
+        "the suspension's joints (double wishbone, MacPherson): `chassis suspension`", OPTIONAL,
+        PRESENT(ch_axle, hardpoints.present, 1)),
 };
 static SCHEMA(axle_schema, "axle", "An axle: suspension, steering, tires and brakes (per side at the wheel).",
               axle_fields);

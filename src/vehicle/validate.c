@@ -2,6 +2,7 @@
 // out (b = l - a, the rear axle at the wheelbase, the roll stiffness from the springs, the
 // lift split, fuel properties). Each problem is reported at the line of the key concerned.
 #include "vehicle/internal.h"
+#include "vehicle/hardpoints.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -522,6 +523,8 @@ ch_status ch_vehicle_validate(ch_vehicle* v, ch_error* err) {
         s = check_drive(v, err);
     if (s == CH_OK)
         s = check_electric(v, err);
+    if (s == CH_OK)
+        s = ch_vehicle_check_hardpoints(v, err);
     if (s == CH_OK)
         resolve_environment(v);
     return s;

@@ -1,0 +1,177 @@
+// chassis: suspension kinematics and compliance from hardpoints (G&M 25.13, 26; the steering
+// linkage against Ackermann, 25.1). The upright is a rigid body located by the closure
+// equations of its joints (each ball joint on the circle its arm allows, the MacPherson
+// strut's sliding line through the top mount, the tie rod's length) and the wheel travel,
+// solved by Newton's method with the analytic Jacobian and GSL's LU, continued from the
+// design position. From the pose: camber, toe, caster, kingpin inclination, scrub radius,
+// trail, the wheel centre's motion, motion ratios, the instant centres, the roll centre, the
+// anti-dive and anti-squat geometry, the Ackermann percentage; from the bushings' stiffnesses
+// and the linearised constraints: toe and camber per force and moment at the contact patch.
+//
+// The frame of this module is right-handed: x forward of the axle's line, y to the left of the
+// centre plane, z up from the ground, metres (the file's x is behind the reference point:
+// ch_susp_geometry_of_axle converts). Travel is the wheel centre's rise relative to the body
+// (bump positive); rack travel moves the tie rod's inner joint along +y.
+#ifndef CHASSIS_SUSP_H
+#define CHASSIS_SUSP_H
+
+#include "chassis/analysis.h"
+#include "chassis/base.h"
+#include "chassis/output.h"
+#include "chassis/plot.h"
+#include "chassis/susp_hardpoints.h"
+#include "chassis/vehicle.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// One wheel's joints in the module's frame (x forward, y left, z up, from the axle's line).
+typedef struct ch_susp_geometry {
+    ch_susp_kind kind;
+    int side;                    // +1 the left wheel, -1 the right (the mirror image)
+    double upper_front[3], upper_rear[3], upper_outer[3];
+    double lower_front[3], lower_rear[3], lower_outer[3];
+    double tie_rod_inner[3], tie_rod_outer[3];
+    double strut_top[3], strut_lower[3];
+    double spring_body[3], spring_arm[3];
+    ch_susp_arm spring_on;
+    double damper_body[3], damper_arm[3];
+    ch_susp_arm damper_on;
+    double wheel_centre[3];
+    double camber, toe;          // [rad] static: top outward, toe-in positive
+    double bushing[6];           // [N/m] x, y, z; [N m/rad] about x, y, z
+} ch_susp_geometry;
+
+/// The upright's pose: a point P of it at design is at R P + t.
+typedef struct ch_susp_pose {
+    double R[9]; // row-major rotation
+    double t[3];
+} ch_susp_pose;
+
+/// The kinematic quantities of one wheel at one pose (angles in rad, lengths in m).
+typedef struct ch_susp_state {
+    double travel, rack;         // wheel travel (bump +), rack travel
+    double camber;               // top outward positive
+    double toe;                  // toe-in positive
+    double caster;               // steering axis top rearward positive
+    double kingpin;              // steering axis top inward positive
+    double scrub_radius;         // contact patch outboard of the axis's ground point: positive
+    double trail;                // the axis's ground point ahead of the contact patch: positive
+    double wheel_centre[3];
+    double contact[3];           // the contact patch centre (lowest point of the wheel)
+    double spring_length, damper_length;
+    double motion_ratio_spring;  // spring compression per unit bump, -d(length)/d(travel)
+    double motion_ratio_damper;
+    double ic_y, ic_z;           // front-view instant centre: to the wheel's side of the centre
+                                 // plane (side * y) and above the ground (NAN: at infinity)
+    double roll_centre_height;   // of the axle at zero roll (both wheels at this travel)
+    double side_angle_contact;   // tan of the side-view path of the contact patch, dx/dz
+    double side_angle_centre;    // the same of the wheel centre
+    double contact_velocity[3];  // d(contact point of the upright)/d(travel)
+} ch_susp_state;
+
+/// The wheel's compliance at the design position, at constant travel and with the rack held
+/// (G&M 25.13): toe (toe-in +) and camber (top outward +) per lateral force (toward the centre
+/// plane), per longitudinal force (forward) and per aligning moment (ISO z, counterclockwise
+/// seen from above on the left wheel), at the contact patch [rad/N, rad/(N m)].
+typedef struct ch_susp_compliance {
+    double toe_per_lateral, camber_per_lateral;
+    double toe_per_longitudinal, camber_per_longitudinal;
+    double toe_per_aligning, camber_per_aligning;
+} ch_susp_compliance;
+
+/// The left wheel's geometry of axle ax (hardpoints present), in the module's frame.
+CH_API ch_status ch_susp_geometry_of_axle(const ch_axle* ax, ch_susp_geometry* g, ch_error* err);
+/// The mirror image of g about the centre plane (the other wheel).
+CH_API ch_susp_geometry ch_susp_mirror(const ch_susp_geometry* g);
+/// The design pose (R = I, t = 0).
+CH_API ch_susp_pose ch_susp_pose_design(void);
+/// The six closure residuals of g at pose p, travel and rack: squared distances' errors [m^2]
+/// (ball joints to their arms' pivots, tie rod), the strut's line through the top mount [m],
+/// the wheel centre's height [m].
+CH_API void ch_susp_residuals(const ch_susp_geometry* g, const ch_susp_pose* p, double travel,
+                              double rack, double r[6]);
+/// Solve the pose at travel and rack by Newton's method from *p (a nearby solution, the design
+/// pose at first); *p is the solution. CH_E_NUMERIC when the geometry locks up (a singular
+/// Jacobian, no convergence: a travel beyond reach).
+CH_API ch_status ch_susp_solve(const ch_susp_geometry* g, double travel, double rack,
+                               ch_susp_pose* p, ch_error* err);
+/// The kinematic quantities at a solved pose.
+CH_API ch_status ch_susp_evaluate(const ch_susp_geometry* g, const ch_susp_pose* p, double travel,
+                                  double rack, ch_susp_state* s, ch_error* err);
+/// The compliance of the wheel at the design position.
+CH_API ch_status ch_susp_compliance_at_design(const ch_susp_geometry* g, ch_susp_compliance* c,
+                                              ch_error* err);
+/// The pose under a force F (x, y, z) and a moment M at the contact patch, linear, at the
+/// design position with the travel and the rack held: for the finite-difference check.
+CH_API ch_status ch_susp_deflect(const ch_susp_geometry* g, const double F[3], const double M[3],
+                                 ch_susp_pose* p, ch_error* err);
+/// The steer angle of the wheel (ISO: to the left positive) at pose p: minus the toe change
+/// for the left wheel.
+CH_API double ch_susp_toe_of(const ch_susp_geometry* g, const ch_susp_pose* p);
+CH_API double ch_susp_camber_of(const ch_susp_geometry* g, const ch_susp_pose* p);
+
+//---------------------------------- the analysis ----------------------------------------------
+
+#define CH_SUSP_MAX_POINTS 1001
+
+/// Options of `chassis suspension`.
+typedef struct ch_susp_opts {
+    char axle[CH_NAME_LEN];  // "" every axle with hardpoints
+    double travel_from, travel_to; // [m]
+    int travel_points;
+} ch_susp_opts;
+
+CH_API ch_susp_opts ch_susp_opts_default(void);
+
+/// One point of an axle's curves.
+typedef struct ch_susp_curve_point {
+    double travel, camber, toe, caster, kingpin, scrub_radius, trail;
+    double track_change, wheel_centre_longitudinal;
+    double roll_centre_height, motion_ratio_spring, motion_ratio_damper;
+    double ic_y, ic_z;
+    double roll, roll_centre_roll_height, roll_centre_roll_lateral; // both wheels, in roll
+} ch_susp_curve_point;
+
+/// One axle's results.
+typedef struct ch_susp_axle_result {
+    char name[CH_NAME_LEN];
+    ch_susp_kind kind;
+    int n_points;
+    const ch_susp_curve_point* curve; // into the result's points
+    double anti_dive, anti_squat;     // [-] (1 = 100 %)
+    double ackermann;                 // [-] (NAN: not steered)
+    double ackermann_inner;           // [rad] the inner angle it is taken at
+    double ackermann_outer;           // [rad] the linkage's outer angle there
+    double design_spring_length, design_damper_length;
+    ch_susp_compliance compliance;
+    double brake_share, drive_share;  // the inputs of the anti percentages
+} ch_susp_axle_result;
+
+typedef struct ch_susp_result {
+    char vehicle[CH_NAME_LEN];
+    ch_susp_opts opts;
+    int n_axles;
+    ch_susp_axle_result axles[CH_MAX_AXLES];
+    int n_total;
+    ch_susp_curve_point points[CH_MAX_AXLES * CH_SUSP_MAX_POINTS];
+    double wheelbase, cg_height;      // [m] unladen
+    ch_warnings warnings;
+} ch_susp_result;
+
+/// Whether v has an axle with hardpoints (else 0 and the reason in why).
+CH_API int ch_susp_applies(const ch_vehicle* v, char* why, size_t size);
+CH_API ch_status ch_susp_analyze(const ch_vehicle* v, const ch_susp_opts* o, ch_susp_result** out,
+                                 ch_error* err);
+CH_API void ch_susp_result_free(ch_susp_result* r);
+CH_API ch_plot* ch_susp_figure_named(const ch_susp_result* r, const char* name, ch_error* err);
+
+CH_API extern const ch_output_table ch_susp_output;
+CH_API extern const ch_output_field ch_susp_csv;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,46 @@
+// chassis: an axle's suspension by its hardpoints (the joints' coordinates), as the vehicle
+// file gives them (G&M 25.13, 26): the data of `axles[].hardpoints`. The kinematics and
+// compliance computed from them are in chassis/susp.h.
+#ifndef CHASSIS_SUSP_HARDPOINTS_H
+#define CHASSIS_SUSP_HARDPOINTS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// The layouts built: double wishbone, MacPherson strut.
+typedef enum ch_susp_kind { CH_SUSP_DOUBLE_WISHBONE = 0, CH_SUSP_MACPHERSON } ch_susp_kind;
+
+/// Which arm a spring or damper acts on (double wishbone).
+typedef enum ch_susp_arm { CH_SUSP_LOWER_ARM = 0, CH_SUSP_UPPER_ARM } ch_susp_arm;
+
+/// One joint as the file gives it: [x, y, z] with x behind the unit's reference point (as
+/// every position of the file), y to the left of the centre plane, z above the ground [m];
+/// n is how many coordinates the file gave (0: absent).
+typedef struct ch_susp_point {
+    double p[3];
+    int n;
+} ch_susp_point;
+
+/// The hardpoints of an axle's left wheel (the right one is its mirror image).
+typedef struct ch_susp_hardpoints {
+    int present;                // 1 when the file gives them
+    ch_susp_kind kind;
+    ch_susp_point upper_front, upper_rear, upper_outer; // double wishbone: upper arm
+    ch_susp_point lower_front, lower_rear, lower_outer; // lower arm (both layouts)
+    ch_susp_point tie_rod_inner, tie_rod_outer;         // the rack end and the steering arm
+    ch_susp_point strut_top, strut_lower; // MacPherson: top mount, a point of the strut's
+                                          // axis on the upright (the spring's lower seat)
+    ch_susp_point spring_body, spring_arm; // double wishbone: the spring's mounts
+    ch_susp_arm spring_on;
+    ch_susp_point damper_body, damper_arm; // double wishbone: the damper's mounts
+    ch_susp_arm damper_on;
+    ch_susp_point wheel_centre;
+    double bushing[6]; // [N/m] x, y, z and [N m/rad] about x, y, z, of each inner bushing
+} ch_susp_hardpoints;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,202 @@
+// The wheel's compliance at the design position (elasto-kinematics, G&M 25.13): the arms are
+// rigid bodies on linear bushings at their inner pivots (three translational and three
+// rotational stiffnesses each, vehicle axes), the ball joints, the tie rod (the rack held)
+// and the MacPherson strut's line through the top mount are rigid, and the wheel centre's
+// height is held (constant travel). Each body's small motion is (u, theta) about the origin,
+// a point moving by u + theta x P. The equilibrium under a load f at the contact patch is the
+// linear problem [K G'; G 0] [q; lambda] = [f; 0]: K the bushings' stiffness (B' k B per
+// bushing, B the map from the arm's motion to the bushing's deflection), G the constraints
+// linearised at design. Solved by GSL's LU on the stack.
+#include <gsl/gsl_linalg.h>
+#include <string.h>
+
+#include "susp/susp_internal.h"
+
+#define MAX_DOF 18 // three bodies
+#define MAX_CON 8
+#define MAX_N (MAX_DOF + MAX_CON)
+
+typedef struct kkt {
+    int n_bodies, upright, m;
+    double A[MAX_N * MAX_N];
+    int n;
+} kkt;
+
+// the 3 x 6 map of a body's (u, theta) to the motion of its point P: [I, -[P]x]
+static void point_map(const double* P, double* row3x6) {
+    double M[18] = {1, 0, 0, 0, P[2], -P[1], 0, 1, 0, -P[2], 0, P[0], 0, 0, 1, P[1], -P[0], 0};
+    memcpy(row3x6, M, sizeof M);
+}
+
+// K += B' k B of a bushing at P on body b
+static void add_bushing(kkt* s, int b, const double* P, const double* k) {
+    double T[18];
+    point_map(P, T);
+    int o = 6 * b, N = MAX_N;
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++) {
+            double v = 0;
+            for (int r = 0; r < 3; r++)
+                v += T[6 * r + i] * k[r] * T[6 * r + j];
+            if (i == j && i >= 3)
+                v += k[i];
+            s->A[(o + i) * N + o + j] += v;
+        }
+}
+
+// a constraint row c . (motion of body b) (+ the same with -c on body b2 when b2 >= 0)
+static void add_row(kkt* s, const double* c6, int b, int b2) {
+    int r = s->n_bodies * 6 + s->m++, N = MAX_N;
+    for (int j = 0; j < 6; j++) {
+        s->A[r * N + 6 * b + j] += c6[j];
+        s->A[(6 * b + j) * N + r] += c6[j];
+        if (b2 >= 0) {
+            s->A[r * N + 6 * b2 + j] -= c6[j];
+            s->A[(6 * b2 + j) * N + r] -= c6[j];
+        }
+    }
+}
+
+// the motion of point P along direction d: d . (u + theta x P) = d . u + theta . (P x d)
+static void along(const double* P, const double* d, double* c6) {
+    double c[3];
+    v3_cross(P, d, c);
+    for (int k = 0; k < 3; k++) {
+        c6[k] = d[k];
+        c6[3 + k] = c[k];
+    }
+}
+
+static void ball_joint(kkt* s, const double* P, int arm) {
+    for (int k = 0; k < 3; k++) {
+        double d[3] = {k == 0, k == 1, k == 2}, c6[6];
+        along(P, d, c6);
+        add_row(s, c6, arm, s->upright);
+    }
+}
+
+static void build(const ch_susp_geometry* g, kkt* s) {
+    memset(s, 0, sizeof *s);
+    int dw = g->kind == CH_SUSP_DOUBLE_WISHBONE;
+    s->n_bodies = dw ? 3 : 2;
+    s->upright = s->n_bodies - 1;
+    // body 0 the lower arm, body 1 the upper arm of a double wishbone
+    add_bushing(s, 0, g->lower_front, g->bushing);
+    add_bushing(s, 0, g->lower_rear, g->bushing);
+    ball_joint(s, g->lower_outer, 0);
+    if (dw) {
+        add_bushing(s, 1, g->upper_front, g->bushing);
+        add_bushing(s, 1, g->upper_rear, g->bushing);
+        ball_joint(s, g->upper_outer, 1);
+    } else {
+        // (S - Q) . e = 0 across the strut: d/dq = -e . (u + theta x Q) + (S - Q) . (theta x e)
+        double a[3], ref[3] = {1, 0, 0}, e[2][3], d[3];
+        susp_strut_axis(g, a);
+        v3_cross(a, ref, e[0]);
+        v3_scale(e[0], 1.0 / v3_norm(e[0]));
+        v3_cross(a, e[0], e[1]);
+        v3_sub(g->strut_top, g->strut_lower, d);
+        for (int i = 0; i < 2; i++) {
+            double c6[6], c[3], minus[3] = {-e[i][0], -e[i][1], -e[i][2]};
+            along(g->strut_lower, minus, c6);
+            v3_cross(e[i], d, c);
+            for (int k = 0; k < 3; k++)
+                c6[3 + k] += c[k];
+            add_row(s, c6, s->upright, -1);
+        }
+    }
+    double d[3], c6[6], z[3] = {0, 0, 1};
+    v3_sub(g->tie_rod_outer, g->tie_rod_inner, d);
+    along(g->tie_rod_outer, d, c6);
+    add_row(s, c6, s->upright, -1);
+    along(g->wheel_centre, z, c6);
+    add_row(s, c6, s->upright, -1);
+    s->n = 6 * s->n_bodies + s->m;
+}
+
+// the upright's motion (u, theta) under force F and moment M at the contact patch
+static ch_status deflect(const ch_susp_geometry* g, const double* F, const double* M, double* q,
+                         ch_error* err) {
+    kkt s;
+    build(g, &s);
+    double C[3], radius, b[MAX_N] = {0}, A[MAX_N * MAX_N];
+    susp_contact_design(g, C, &radius);
+    int o = 6 * s.upright, n = s.n;
+    double cf[3];
+    v3_cross(C, F, cf);
+    for (int k = 0; k < 3; k++) {
+        b[o + k] = F[k];
+        b[o + 3 + k] = cf[k] + M[k];
+    }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            A[i * n + j] = s.A[i * MAX_N + j];
+    size_t pdata[MAX_N];
+    gsl_permutation perm = {(size_t)n, pdata};
+    gsl_matrix_view Am = gsl_matrix_view_array(A, (size_t)n, (size_t)n);
+    gsl_vector_view bv = gsl_vector_view_array(b, (size_t)n);
+    int sign;
+    double lo = INFINITY, hi = 0;
+    if (gsl_linalg_LU_decomp(&Am.matrix, &perm, &sign) == GSL_SUCCESS)
+        for (int k = 0; k < n; k++) {
+            double d = fabs(A[k * n + k]);
+            lo = d < lo ? d : lo;
+            hi = d > hi ? d : hi;
+        }
+    if (!(hi > 0 && lo > 1e-14 * hi))
+        return ch_error_set(err, CH_E_NUMERIC, NULL, 0, NULL,
+                            "the compliance problem is singular: a joint or bushing leaves the "
+                            "wheel free");
+    gsl_linalg_LU_svx(&Am.matrix, &perm, &bv.vector);
+    memcpy(q, b + o, 6 * sizeof(double));
+    return CH_OK;
+}
+
+ch_status ch_susp_deflect(const ch_susp_geometry* g, const double F[3], const double M[3],
+                          ch_susp_pose* p, ch_error* err) {
+    double q[6];
+    ch_status s = deflect(g, F, M, q, err);
+    if (s != CH_OK)
+        return s;
+    // R = I + [theta]x to first order; orthonormal by Rodrigues for the finite check
+    *p = ch_susp_pose_design();
+    double th = v3_norm(q + 3);
+    if (th > 0) {
+        double k[3] = {q[3] / th, q[4] / th, q[5] / th}, sn = sin(th), c = 1 - cos(th);
+        double R[9] = {1 - c * (k[1] * k[1] + k[2] * k[2]), -sn * k[2] + c * k[0] * k[1],
+                       sn * k[1] + c * k[0] * k[2],         sn * k[2] + c * k[0] * k[1],
+                       1 - c * (k[0] * k[0] + k[2] * k[2]), -sn * k[0] + c * k[1] * k[2],
+                       -sn * k[1] + c * k[0] * k[2],        sn * k[0] + c * k[1] * k[2],
+                       1 - c * (k[0] * k[0] + k[1] * k[1])};
+        memcpy(p->R, R, sizeof R);
+    }
+    memcpy(p->t, q, 3 * sizeof(double));
+    return CH_OK;
+}
+
+// toe and camber rates of a small rotation theta of the spindle's axis a: da = theta x a
+static void angles_of(const ch_susp_geometry* g, const double* theta, double* toe, double* camber) {
+    double a[3], da[3];
+    susp_spindle_design(g, a);
+    v3_cross(theta, a, da);
+    double s = g->side;
+    *toe = (s * a[1] * da[0] - s * a[0] * da[1]) / (a[0] * a[0] + a[1] * a[1]);
+    *camber = -da[2] / sqrt(1 - a[2] * a[2]);
+}
+
+ch_status ch_susp_compliance_at_design(const ch_susp_geometry* g, ch_susp_compliance* c,
+                                       ch_error* err) {
+    // unit loads: lateral toward the centre plane, longitudinal forward, a moment toward toe-out
+    const double zero[3] = {0, 0, 0};
+    const double lateral[3] = {0, -g->side, 0}, longitudinal[3] = {1, 0, 0},
+                 aligning[3] = {0, 0, g->side};
+    double q[6];
+    ch_status s = deflect(g, lateral, zero, q, err);
+    if (s == CH_OK)
+        angles_of(g, q + 3, &c->toe_per_lateral, &c->camber_per_lateral);
+    if (s == CH_OK && (s = deflect(g, longitudinal, zero, q, err)) == CH_OK)
+        angles_of(g, q + 3, &c->toe_per_longitudinal, &c->camber_per_longitudinal);
+    if (s == CH_OK && (s = deflect(g, zero, aligning, q, err)) == CH_OK)
+        angles_of(g, q + 3, &c->toe_per_aligning, &c->camber_per_aligning);
+    return s;
+}

@@ -1,0 +1,178 @@
+// The output table of the suspension result: every value of `chassis suspension --json`, its
+// text, the report's tables and docs/outputs.md come from these rows; and the rows of its CSV.
+#include <math.h>
+#include <stddef.h>
+
+#include "chassis/susp.h"
+
+#define R ch_susp_result
+#define A ch_susp_axle_result
+#define P ch_susp_curve_point
+#define C ch_susp_compliance
+
+static const char* const kind_names[] = {"double-wishbone", "macpherson"};
+
+#define DEG .dim = CH_DIM_ANGLE, .json = CH_UNIT_DEG
+#define MM .dim = CH_DIM_LENGTH, .show = CH_UNIT_MM
+#define PERCENT .json = CH_UNIT_PERCENT, .decimals = CH_DEC(1)
+
+// the curves' columns, also the CSV's (after its axle column)
+#define CURVE_FIELDS                                                                              \
+    {.key = "travel_m", .symbol = "s", .offset = offsetof(P, travel), MM, .decimals = CH_DEC(1),                 \
+     .flags = CH_OUT_GRID, .doc = "wheel travel, the wheel centre's rise (bump positive)"},       \
+    {.key = "camber_deg", .offset = offsetof(P, camber), DEG, .decimals = CH_DEC(3),              \
+     .symbol = "gamma", .doc = "camber, top outward positive"},                                   \
+    {.key = "toe_deg", .symbol = "toe", .offset = offsetof(P, toe), DEG, .decimals = CH_DEC(3),                    \
+     .doc = "toe, toe-in positive (bump steer)"},                                                 \
+    {.key = "caster_deg", .offset = offsetof(P, caster), DEG, .decimals = CH_DEC(2),              \
+     .symbol = "nu", .doc = "caster, the steering axis's top rearward positive"},                 \
+    {.key = "kingpin_deg", .offset = offsetof(P, kingpin), DEG, .decimals = CH_DEC(2),            \
+     .symbol = "lambda", .doc = "kingpin inclination, the steering axis's top inward positive"},  \
+    {.key = "scrub_radius_m", .symbol = "r_s", .offset = offsetof(P, scrub_radius), MM, .decimals = CH_DEC(1),     \
+     .doc = "scrub radius, the contact patch outboard of the axis's ground point positive"},      \
+    {.key = "track_change_m", .symbol = "dt", .offset = offsetof(P, track_change), MM, .decimals = CH_DEC(2),     \
+     .doc = "track change of the wheel centres, both wheels at this travel"},                     \
+    {.key = "roll_centre_height_m", .symbol = "h_rc", .offset = offsetof(P, roll_centre_height), MM,                \
+     .decimals = CH_DEC(1), .doc = "roll-centre height above the ground, both wheels at this "    \
+     "travel", .absent = "the contact patch moves horizontally: no roll centre"},                  \
+    {.key = "motion_ratio_spring", .symbol = "MR_s", .offset = offsetof(P, motion_ratio_spring),                    \
+     .decimals = CH_DEC(3), .doc = "spring compression per wheel travel, -d(length)/ds"},         \
+    {.key = "motion_ratio_damper", .symbol = "MR_d", .offset = offsetof(P, motion_ratio_damper),                    \
+     .decimals = CH_DEC(3), .doc = "damper compression per wheel travel"},                        \
+    {.key = "trail_m", .symbol = "t_m", .offset = offsetof(P, trail), MM, .decimals = CH_DEC(1),                   \
+     .doc = "mechanical trail, the axis's ground point ahead of the contact patch positive"},     \
+    {.key = "wheel_centre_longitudinal_m", .symbol = "dx_W", .offset = offsetof(P, wheel_centre_longitudinal), MM,  \
+     .decimals = CH_DEC(2), .doc = "the wheel centre's forward motion (wheelbase change)"},       \
+    {.key = "instant_centre_lateral_m", .symbol = "y_IC", .offset = offsetof(P, ic_y), MM, .decimals = CH_DEC(0),   \
+     .doc = "front-view instant centre from the centre plane, toward the wheel positive",        \
+     .absent = "the upright does not turn in the front view: the instant centre is at infinity"}, \
+    {.key = "instant_centre_height_m", .symbol = "z_IC", .offset = offsetof(P, ic_z), MM, .decimals = CH_DEC(0),    \
+     .doc = "front-view instant centre above the ground",                                        \
+     .absent = "the instant centre is at infinity"},                                             \
+    {.key = "body_roll_deg", .symbol = "phi", .offset = offsetof(P, roll), DEG, .decimals = CH_DEC(2),             \
+     .doc = "body roll with this wheel at +travel and the other at -travel (ISO: right side "     \
+     "down positive)"},                                                                          \
+    {.key = "roll_centre_height_in_roll_m", .symbol = "h_rc,phi", .offset = offsetof(P, roll_centre_roll_height), MM,   \
+     .decimals = CH_DEC(1), .doc = "roll-centre height above the line of the contact patches, "   \
+     "in that roll", .absent = "parallel paths: no roll centre"},                                 \
+    {.key = "roll_centre_lateral_in_roll_m", .symbol = "y_rc,phi", .offset = offsetof(P, roll_centre_roll_lateral), MM, \
+     .decimals = CH_DEC(1), .doc = "the roll centre's lateral shift from the contact patches' "   \
+     "midpoint toward this wheel, in that roll", .absent = "parallel paths: no roll centre"}
+
+static const ch_output_field curve_fields[] = {CURVE_FIELDS};
+static const ch_output_table curves = CH_OUTPUT_TABLE(
+    "suspension.axles[].curves[]", "the left wheel at one travel (the right is its mirror)",
+    curve_fields);
+
+#define K .dim = CH_DIM_ANGLE_PER_FORCE, .json = CH_UNIT_DEG_PER_KN, .decimals = CH_DEC(4)
+#define KM .dim = CH_DIM_COMPLIANCE_ROT, .json = CH_UNIT_DEG_PER_NM, .decimals = CH_DEC(5)
+static const ch_output_field compliance_fields[] = {
+    {.key = "toe_per_lateral_force_deg_per_kN", .offset = offsetof(C, toe_per_lateral), K,
+     .doc = "toe-in per lateral force toward the centre plane (the compliance steer)"},
+    {.key = "camber_per_lateral_force_deg_per_kN", .offset = offsetof(C, camber_per_lateral), K,
+     .doc = "camber (top outward) per lateral force toward the centre plane"},
+    {.key = "toe_per_longitudinal_force_deg_per_kN", .offset = offsetof(C, toe_per_longitudinal),
+     K, .doc = "toe-in per longitudinal force, forward positive"},
+    {.key = "camber_per_longitudinal_force_deg_per_kN",
+     .offset = offsetof(C, camber_per_longitudinal), K,
+     .doc = "camber per longitudinal force, forward positive"},
+    {.key = "toe_per_aligning_moment_deg_per_Nm", .offset = offsetof(C, toe_per_aligning), KM,
+     .doc = "toe-in per aligning moment steering the wheel toward toe-out"},
+    {.key = "camber_per_aligning_moment_deg_per_Nm", .offset = offsetof(C, camber_per_aligning),
+     KM, .doc = "camber per that aligning moment"},
+};
+static const ch_output_table compliance = CH_OUTPUT_TABLE(
+    "suspension.axles[].compliance",
+    "the wheel's compliance at design: the rack held, the travel held, the bushings linear",
+    compliance_fields);
+
+static int has_ackermann(const ch_output_at* at) {
+    return !isnan(((const A*)(const void*)at->base)->ackermann);
+}
+
+static const ch_output_field axle_fields[] = {
+    {.key = "axle", .kind = CH_OUT_STRING, .offset = offsetof(A, name), .doc = "axle"},
+    {.key = "kind", .kind = CH_OUT_ENUM, .offset = offsetof(A, kind), .names = kind_names,
+     .n_names = 2, .doc = "layout", .when = "double-wishbone or macpherson"},
+    {.key = "curves", .kind = CH_OUT_OBJECTS, .offset = offsetof(A, curve), .stride = sizeof(P),
+     .count_at = CH_OUT_COUNT_AT(A, n_points), .sub = &curves, .flags = CH_OUT_DEREF,
+     .doc = "the kinematic curves over the travel"},
+    {.key = "anti_dive_percent", .offset = offsetof(A, anti_dive), PERCENT,
+     .doc = "anti-dive (front) or anti-lift (rear) under braking, outboard brakes",
+     .absent = "no brake share"},
+    {.key = "anti_squat_percent", .offset = offsetof(A, anti_squat), PERCENT,
+     .doc = "anti-squat (rear) or anti-lift (front) under drive, the differential on the body "
+            "(0: not driven)"},
+    {.key = "ackermann_percent", .offset = offsetof(A, ackermann), PERCENT,
+     .present = has_ackermann, .flags = CH_OUT_ABSENT_NULL,
+     .doc = "the linkage's toe-out at the inner angle per exact Ackermann's (G&M 25.1)",
+     .when = "a steered front axle whose linkage reaches the inner angle"},
+    {.key = "ackermann_inner_deg", .offset = offsetof(A, ackermann_inner), DEG,
+     .decimals = CH_DEC(1), .present = has_ackermann, .flags = CH_OUT_ABSENT_NULL,
+     .doc = "the inner wheel's angle it is taken at (20 deg, or the lock when less)",
+     .when = "as ackermann_percent"},
+    {.key = "ackermann_outer_deg", .offset = offsetof(A, ackermann_outer), DEG,
+     .decimals = CH_DEC(2), .present = has_ackermann, .flags = CH_OUT_ABSENT_NULL,
+     .doc = "the outer wheel's angle of the linkage there", .when = "as ackermann_percent"},
+    {.key = "spring_length_m", .offset = offsetof(A, design_spring_length), MM,
+     .decimals = CH_DEC(1), .doc = "the spring's length between its mounts at design"},
+    {.key = "damper_length_m", .offset = offsetof(A, design_damper_length), MM,
+     .decimals = CH_DEC(1), .doc = "the damper's length between its mounts at design"},
+    {.key = "compliance", .kind = CH_OUT_OBJECT, .offset = offsetof(A, compliance),
+     .sub = &compliance, .doc = "compliance (elasto-kinematics)"},
+};
+static const ch_output_table axles = CH_OUTPUT_TABLE(
+    "suspension.axles[]", "an axle with hardpoints", axle_fields);
+
+static const ch_output_field input_fields[] = {
+    {.key = "wheelbase_m", .offset = offsetof(R, wheelbase), MM, .decimals = CH_DEC(0),
+     .symbol = "l", .doc = "wheelbase"},
+    {.key = "cg_height_m", .offset = offsetof(R, cg_height), MM, .decimals = CH_DEC(0),
+     .symbol = "h", .doc = "height of the centre of mass, unladen"},
+    {.key = "travel_from_m", .offset = offsetof(R, opts.travel_from), MM, .decimals = CH_DEC(1),
+     .doc = "first travel of the sweep"},
+    {.key = "travel_to_m", .offset = offsetof(R, opts.travel_to), MM, .decimals = CH_DEC(1),
+     .doc = "last travel"},
+    {.key = "travel_points", .kind = CH_OUT_INT, .offset = offsetof(R, opts.travel_points),
+     .doc = "points of the sweep"},
+};
+static const ch_output_table inputs = CH_OUTPUT_TABLE(
+    "suspension.inputs", "what the anti percentages and the sweep take", input_fields);
+
+static const ch_output_field fields[] = {
+    {.key = "axles", .kind = CH_OUT_OBJECTS, .offset = offsetof(R, axles), .stride = sizeof(A),
+     .count_at = CH_OUT_COUNT_AT(R, n_axles), .sub = &axles,
+     .doc = "the axles with hardpoints, front to rear"},
+    {.key = "inputs", .kind = CH_OUT_OBJECT, .sub = &inputs, .doc = "inputs"},
+    {.key = "warnings", .kind = CH_OUT_STRINGS, .offset = offsetof(R, warnings.text),
+     .stride = sizeof(((R*)0)->warnings.text[0]), .count_at = CH_OUT_COUNT_AT(R, warnings.count),
+     .doc = "warning"},
+};
+
+const ch_output_table ch_susp_output = CH_OUTPUT_TABLE(
+    "suspension",
+    "the suspension's kinematics and compliance from its hardpoints (G&M 25.13, 26)", fields);
+
+//---------------------------------- CSV ----------------------------------------------------------
+
+static const char* csv_axle(const ch_output_at* at) {
+    const R* r = at->root;
+    int k = at->index[at->depth - 1];
+    for (int i = 0; i < r->n_axles; i++) {
+        if (k < r->axles[i].n_points)
+            return r->axles[i].name;
+        k -= r->axles[i].n_points;
+    }
+    return "";
+}
+
+static const ch_output_field csv_fields[] = {
+    {.key = "axle", .kind = CH_OUT_STRING, .text = csv_axle, .doc = "axle"},
+    CURVE_FIELDS,
+};
+static const ch_output_table csv_row = CH_OUTPUT_TABLE(
+    "suspension.csv", "a row of `chassis suspension --csv`: one axle at one travel", csv_fields);
+
+const ch_output_field ch_susp_csv = {.key = "curves", .kind = CH_OUT_OBJECTS,
+                                     .offset = offsetof(R, points), .stride = sizeof(P),
+                                     .count_at = CH_OUT_COUNT_AT(R, n_total), .sub = &csv_row};

@@ -1,0 +1,73 @@
+// Small vector algebra and the upright's points shared by the suspension module's files.
+#ifndef CHASSIS_SUSP_INTERNAL_H
+#define CHASSIS_SUSP_INTERNAL_H
+
+#include <math.h>
+
+#include "chassis/susp.h"
+
+static inline void v3_sub(const double* a, const double* b, double* c) {
+    c[0] = a[0] - b[0];
+    c[1] = a[1] - b[1];
+    c[2] = a[2] - b[2];
+}
+
+static inline double v3_dot(const double* a, const double* b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static inline void v3_cross(const double* a, const double* b, double* c) {
+    double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2],
+           z = a[0] * b[1] - a[1] * b[0];
+    c[0] = x;
+    c[1] = y;
+    c[2] = z;
+}
+
+static inline double v3_norm(const double* a) {
+    return sqrt(v3_dot(a, a));
+}
+
+static inline void v3_scale(double* a, double k) {
+    a[0] *= k;
+    a[1] *= k;
+    a[2] *= k;
+}
+
+// R p (row-major R)
+static inline void m3_apply(const double* R, const double* p, double* out) {
+    double x = R[0] * p[0] + R[1] * p[1] + R[2] * p[2];
+    double y = R[3] * p[0] + R[4] * p[1] + R[5] * p[2];
+    double z = R[6] * p[0] + R[7] * p[1] + R[8] * p[2];
+    out[0] = x;
+    out[1] = y;
+    out[2] = z;
+}
+
+// the point of the upright that is at p0 at design: R p0 + t, and rho = R p0
+static inline void susp_place(const ch_susp_pose* q, const double* p0, double* p, double* rho) {
+    double r[3];
+    m3_apply(q->R, p0, r);
+    if (rho) {
+        rho[0] = r[0];
+        rho[1] = r[1];
+        rho[2] = r[2];
+    }
+    p[0] = r[0] + q->t[0];
+    p[1] = r[1] + q->t[1];
+    p[2] = r[2] + q->t[2];
+}
+
+// the spindle's axis at design, outward: (sin toe cos camber, side cos toe cos camber, -sin camber)
+void susp_spindle_design(const ch_susp_geometry* g, double* a);
+// the strut's axis at design, from the lower point up to the top mount, unit
+void susp_strut_axis(const ch_susp_geometry* g, double* a);
+// the upright's point at the contact patch at design, and the wheel's loaded radius
+void susp_contact_design(const ch_susp_geometry* g, double* c, double* radius);
+// the contact patch at a pose
+void susp_contact(const ch_susp_geometry* g, const ch_susp_pose* p, double* c);
+// the pose's twist per unit travel and per unit rack: J q' = -dr/ds (v then omega)
+ch_status susp_rates(const ch_susp_geometry* g, const ch_susp_pose* p, double travel, double rack,
+                     double dq_travel[6], double dq_rack[6], ch_error* err);
+
+#endif

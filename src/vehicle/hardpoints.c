@@ -1,0 +1,130 @@
+// The checks of the suspension hardpoints (axles[].hardpoints) of a bound vehicle: what each
+// layout needs, nothing of another layout, distinct joints, arms of non-zero length.
+#include "vehicle/hardpoints.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "vehicle/internal.h"
+
+#define SAME_POINT 1e-4 // [m] two joints closer than this are one
+
+enum { NEED_DW = 1, NEED_MP = 2, ALLOW_DW = 4, ALLOW_MP = 8 };
+
+typedef struct point_rule {
+    const char* key;
+    size_t offset;
+    unsigned use;
+} point_rule;
+
+#define P(m, use) {#m, offsetof(ch_susp_hardpoints, m), use}
+static const point_rule rules[] = {
+    P(upper_front, NEED_DW),   P(upper_rear, NEED_DW),    P(upper_outer, NEED_DW),
+    P(lower_front, NEED_DW | NEED_MP), P(lower_rear, NEED_DW | NEED_MP),
+    P(lower_outer, NEED_DW | NEED_MP), P(tie_rod_inner, NEED_DW | NEED_MP),
+    P(tie_rod_outer, NEED_DW | NEED_MP), P(strut_top, NEED_MP), P(strut_lower, NEED_MP),
+    P(spring_body, NEED_DW),   P(spring_arm, NEED_DW),    P(damper_body, ALLOW_DW),
+    P(damper_arm, ALLOW_DW),   P(wheel_centre, NEED_DW | NEED_MP),
+};
+#undef P
+#define N_RULES ((int)(sizeof rules / sizeof rules[0]))
+
+static const ch_susp_point* point(const ch_susp_hardpoints* h, int i) {
+    return (const ch_susp_point*)(const void*)((const char*)h + rules[i].offset);
+}
+
+static double distance(const double* a, const double* b) {
+    return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// the distance of p from the line through a and b
+static double from_axis(const double* a, const double* b, const double* p) {
+    double e[3], d[3];
+    for (int k = 0; k < 3; k++) {
+        e[k] = b[k] - a[k];
+        d[k] = p[k] - a[k];
+    }
+    double c[3] = {e[1] * d[2] - e[2] * d[1], e[2] * d[0] - e[0] * d[2], e[0] * d[1] - e[1] * d[0]};
+    return sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+}
+
+// a spring and a damper may share their mounts (a coil-over)
+static int may_share(int i, int j) {
+    const char* a = rules[i].key;
+    const char* b = rules[j].key;
+    return (!strcmp(a, "spring_body") && !strcmp(b, "damper_body")) ||
+           (!strcmp(a, "spring_arm") && !strcmp(b, "damper_arm"));
+}
+
+static ch_status check_axle(ch_vehicle* v, const ch_axle* ax, const char* ak, ch_error* err) {
+    const ch_susp_hardpoints* h = &ax->hardpoints;
+    int dw = h->kind == CH_SUSP_DOUBLE_WISHBONE;
+    const char* kind = dw ? "double-wishbone" : "macpherson";
+    char key[CH_KEY_LEN];
+    if (ax->suspension_type == CH_SUSPENSION_SOLID) {
+        snprintf(key, sizeof key, "%s.hardpoints.kind", ak);
+        return ch_vehicle_fail(v, err, key, "a %s is an independent suspension: the axle's "
+                               "suspension_type is solid", kind);
+    }
+    for (int i = 0; i < N_RULES; i++) {
+        const ch_susp_point* p = point(h, i);
+        unsigned need = dw ? NEED_DW : NEED_MP, allow = dw ? ALLOW_DW : ALLOW_MP;
+        snprintf(key, sizeof key, "%s.hardpoints.%s", ak, rules[i].key);
+        if (p->n == 0 && (rules[i].use & need))
+            return ch_vehicle_fail(v, err, key, "a %s needs this joint", kind);
+        if (p->n > 0 && !(rules[i].use & (need | allow)))
+            return ch_vehicle_fail(v, err, key, "is not a joint of a %s", kind);
+        if (p->n > 0 && p->n != 3)
+            return ch_vehicle_fail(v, err, key, "must be [x, y, z] (got %d values)", p->n);
+    }
+    for (int i = 0; i < N_RULES; i++)
+        for (int j = 0; j < i; j++) {
+            const ch_susp_point *a = point(h, i), *b = point(h, j);
+            if (a->n == 3 && b->n == 3 && !may_share(j, i) && distance(a->p, b->p) < SAME_POINT) {
+                snprintf(key, sizeof key, "%s.hardpoints.%s", ak, rules[i].key);
+                return ch_vehicle_fail(v, err, key, "is at the same place as %s (a joint repeated)",
+                                       rules[j].key);
+            }
+        }
+    // an arm's ball joint off its pivot axis: an arm of non-zero length
+    const char* arms[2] = {"lower", dw ? "upper" : NULL};
+    const ch_susp_point* pts[2][3] = {{&h->lower_front, &h->lower_rear, &h->lower_outer},
+                                      {&h->upper_front, &h->upper_rear, &h->upper_outer}};
+    for (int a = 0; a < 2 && arms[a]; a++)
+        if (from_axis(pts[a][0]->p, pts[a][1]->p, pts[a][2]->p) < SAME_POINT) {
+            snprintf(key, sizeof key, "%s.hardpoints.%s_outer", ak, arms[a]);
+            return ch_vehicle_fail(v, err, key, "lies on the %s arm's pivot axis: an arm of zero "
+                                   "length", arms[a]);
+        }
+    if (!(h->wheel_centre.p[1] > 0)) {
+        snprintf(key, sizeof key, "%s.hardpoints.wheel_centre", ak);
+        return ch_vehicle_fail(v, err, key, "the joints are the left wheel's: y must be positive "
+                               "(got %.4g m)", h->wheel_centre.p[1]);
+    }
+    if (!(h->wheel_centre.p[2] > 0)) {
+        snprintf(key, sizeof key, "%s.hardpoints.wheel_centre", ak);
+        return ch_vehicle_fail(v, err, key, "the wheel centre must be above the ground (got z = "
+                               "%.4g m)", h->wheel_centre.p[2]);
+    }
+    return CH_OK;
+}
+
+ch_status ch_vehicle_check_hardpoints(ch_vehicle* v, ch_error* err) {
+    for (int u = 0; u < v->n_units; u++)
+        for (int i = 0; i < v->units[u].n_axles; i++) {
+            const ch_axle* ax = &v->units[u].axles[i];
+            if (!ax->hardpoints.present)
+                continue;
+            char ak[CH_KEY_LEN];
+            if (u == 0)
+                snprintf(ak, sizeof ak, "axles[%d]", i);
+            else
+                snprintf(ak, sizeof ak, "trailers[%d].axles[%d]", u - 1, i);
+            ch_status s = check_axle(v, ax, ak, err);
+            if (s != CH_OK)
+                return s;
+        }
+    return CH_OK;
+}
