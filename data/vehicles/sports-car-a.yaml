@@ -53,18 +53,18 @@ axles:
     compliance_steer: {value: -0.03 deg/kN, assumed: "lateral-force toe-out of the wheel-carrier bushings with the rack held (front axles of cars: a few hundredths of a degree per kN, toward understeer); the steering system itself is in steering_compliance"}
     roll_camber: {value: 0.55, assumed: "unequal-length double wishbones: the camber gain in bump recovers about half of the roll"}
     hardpoints:
-      assumed: "representative unequal-length double wishbones, not from the book: arms' pivot axes fore and aft and level (no anti-dive, as the file's anti_dive 0), their front-view lines meeting 1.52 m inboard of the contact patch and 73 mm up, which puts the roll centre at the file's 40 mm and gives the camber gain of its roll_camber 0.55 (0.66 rad/m of travel over the 835 mm half track); ball joints inside the 19 in wheel (kingpin inclination about 7 deg, scrub about 40 mm); the axis inclined back for the file's 30 mm trail; the steering arm 140 mm behind the axis at 17 deg (steering_arm_length, steering_arm_angle); the tie rod's inner end set for the file's bump steer (roll_steer -0.04: toe-out in bump about 2.7 deg/m)"
+      assumed: "representative unequal-length double wishbones, not from the book: arms' pivot axes fore and aft and level (no anti-dive, as the file's anti_dive 0), their front-view lines meeting 1.86 m inboard of the contact patch and 89 mm up, which puts the roll centre at the file's 40 mm and gives the camber gain of its roll_camber 0.55 (the wheel leans with 0.55 of the roll: 0.54 rad/m of travel over the 835 mm half track); ball joints inside the 19 in wheel (kingpin inclination about 7 deg, scrub about 40 mm); the axis inclined back for the file's 30 mm trail; the steering arm 140 mm behind the axis at 17 deg (steering_arm_length, steering_arm_angle); the tie rod's inner end set for the file's bump steer (roll_steer -0.04: toe-out in bump about 2.7 deg/m)"
       kind: double-wishbone
-      upper_front: {unit: mm, values: [-200, 450, 399.5]}
-      upper_rear: {unit: mm, values: [200, 450, 399.5]}
+      upper_front: {unit: mm, values: [-200, 450, 417.4]}
+      upper_rear: {unit: mm, values: [200, 450, 417.4]}
       upper_outer: {unit: mm, values: [25, 730, 480]}
-      lower_front: {unit: mm, values: [-200, 300, 111.4]}
-      lower_rear: {unit: mm, values: [200, 300, 111.4]}
+      lower_front: {unit: mm, values: [-200, 300, 119.1]}
+      lower_rear: {unit: mm, values: [200, 300, 119.1]}
       lower_outer: {unit: mm, values: [-15, 775, 130]}
-      tie_rod_inner: {unit: mm, values: [134, 350, 133.8]}
+      tie_rod_inner: {unit: mm, values: [134, 350, 141.8]}
       tie_rod_outer: {unit: mm, values: [134, 730, 160]}
       spring_body: {unit: mm, values: [30, 570, 450]}
-      spring_arm: {unit: mm, values: [30, 650, 125]}
+      spring_arm: {unit: mm, values: [30, 650, 127.1]}
       wheel_centre: {unit: mm, values: [0, 835, 311]}
     tire:
       assumed: "225/35 R19 ultra-high-performance tire at about 2.3 bar (285/35 R19 at the rear)"
@@ -146,18 +146,18 @@ axles:
     roll_camber: {value: 0.55, assumed: "unequal-length double wishbones: the camber gain in bump recovers about half of the roll"}
     wheel_inertia: {value: 1.4 kg m^2, assumed: "19 in forged wheel, 11 in wide, with a 285/35 R19 tire and disc"}
     hardpoints:
-      assumed: "representative unequal-length double wishbones, not from the book: pivot axes fore and aft and level (no anti-squat or anti-lift, as the file's 0), front-view lines meeting 1.46 m inboard of the contact patch and 146 mm up, for the file's 80 mm roll centre and its roll_camber 0.55 (0.68 rad/m over the 805 mm half track); ball joints inside the 19 in wheel; a toe link 130 mm behind the axle, its inner end set for the file's roll_steer 0.04 (toe-in in bump about 2.8 deg/m)"
+      assumed: "representative unequal-length double wishbones, not from the book: pivot axes fore and aft and level (no anti-squat or anti-lift, as the file's 0), front-view lines meeting 1.79 m inboard of the contact patch and 178 mm up, for the file's 80 mm roll centre and its roll_camber 0.55 (0.56 rad/m over the 805 mm half track); ball joints inside the 19 in wheel; a toe link 130 mm behind the axle, its inner end set for the file's roll_steer 0.04 (toe-in in bump about 2.8 deg/m)"
       kind: double-wishbone
-      upper_front: {unit: mm, values: [2400, 420, 425.9]}
-      upper_rear: {unit: mm, values: [2800, 420, 425.9]}
+      upper_front: {unit: mm, values: [2400, 420, 445.6]}
+      upper_rear: {unit: mm, values: [2800, 420, 445.6]}
       upper_outer: {unit: mm, values: [2600, 705, 500]}
-      lower_front: {unit: mm, values: [2400, 300, 141.7]}
-      lower_rear: {unit: mm, values: [2800, 300, 141.7]}
+      lower_front: {unit: mm, values: [2400, 300, 149.7]}
+      lower_rear: {unit: mm, values: [2800, 300, 149.7]}
       lower_outer: {unit: mm, values: [2600, 745, 140]}
-      tie_rod_inner: {unit: mm, values: [2730, 330, 186.7]}
+      tie_rod_inner: {unit: mm, values: [2730, 330, 197.4]}
       tie_rod_outer: {unit: mm, values: [2730, 740, 200]}
       spring_body: {unit: mm, values: [2630, 560, 460]}
-      spring_arm: {unit: mm, values: [2630, 640, 140.4]}
+      spring_arm: {unit: mm, values: [2630, 640, 142.3]}
       wheel_centre: {unit: mm, values: [2600, 805, 331]}
     tire:
       assumed: "285/35 R19 ultra-high-performance tire at about 2.4 bar"
