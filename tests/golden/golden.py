@@ -31,6 +31,7 @@ COMMANDS = (
     ("handling", ["handling", "VEHICLE"]),
     ("handling-laden", ["handling", "VEHICLE", "--laden"]),
     ("ride", ["ride", "VEHICLE"]),
+    ("suspension", ["suspension", "VEHICLE"]),
     ("cycle-wltc3b", ["cycle", "VEHICLE", "--cycle", "wltc3b"]),
     ("cycle-nedc", ["cycle", "VEHICLE", "--cycle", "nedc"]),
     ("simulate-step-steer", ["simulate", "VEHICLE", "--manoeuvre", "step-steer"]),
