@@ -44,3 +44,7 @@ add_executable(bench_sim bench_sim.c)
 target_link_libraries(bench_sim PRIVATE chassis_static chassis_flags)
 target_compile_definitions(bench_sim PRIVATE
   CH_BENCH_TIR="${PROJECT_SOURCE_DIR}/tests/data/tires/MagicFormula61_Parameters.tir")
+# suspension: a 201-point kinematic sweep of a double wishbone and an axle's compliance
+# (bench_susp [VEHICLE])
+add_executable(bench_susp bench_susp.c)
+target_link_libraries(bench_susp PRIVATE chassis_static chassis_flags)
