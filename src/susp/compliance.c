@@ -158,18 +158,9 @@ ch_status ch_susp_deflect(const ch_susp_geometry* g, const double F[3], const do
     ch_status s = deflect(g, F, M, q, err);
     if (s != CH_OK)
         return s;
-    // R = I + [theta]x to first order; orthonormal by Rodrigues for the finite check
+    // the rotation exp([theta]x): orthonormal, for the finite-difference check
     *p = ch_susp_pose_design();
-    double th = v3_norm(q + 3);
-    if (th > 0) {
-        double k[3] = {q[3] / th, q[4] / th, q[5] / th}, sn = sin(th), c = 1 - cos(th);
-        double R[9] = {1 - c * (k[1] * k[1] + k[2] * k[2]), -sn * k[2] + c * k[0] * k[1],
-                       sn * k[1] + c * k[0] * k[2],         sn * k[2] + c * k[0] * k[1],
-                       1 - c * (k[0] * k[0] + k[2] * k[2]), -sn * k[0] + c * k[1] * k[2],
-                       -sn * k[1] + c * k[0] * k[2],        sn * k[0] + c * k[1] * k[2],
-                       1 - c * (k[0] * k[0] + k[1] * k[1])};
-        memcpy(p->R, R, sizeof R);
-    }
+    susp_rotation(q + 3, p->R);
     memcpy(p->t, q, 3 * sizeof(double));
     return CH_OK;
 }

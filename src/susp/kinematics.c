@@ -150,18 +150,24 @@ static void solve_in_place(double* LU, gsl_permutation* perm, double* b) {
     gsl_linalg_LU_svx(&m.matrix, perm, &x.vector);
 }
 
-// R <- exp([w]x) R, Rodrigues' formula
-static void rotate(double* R, const double* w) {
+void susp_rotation(const double* w, double* E) {
     double th = v3_norm(w);
-    if (th == 0)
-        return;
-    double k[3] = {w[0] / th, w[1] / th, w[2] / th}, s = sin(th), c = 1 - cos(th);
-    double E[9] = {1 - c * (k[1] * k[1] + k[2] * k[2]), -s * k[2] + c * k[0] * k[1],
+    double k[3] = {0, 0, 1}, s = sin(th), c = 1 - cos(th);
+    if (th > 0)
+        for (int i = 0; i < 3; i++)
+            k[i] = w[i] / th;
+    double M[9] = {1 - c * (k[1] * k[1] + k[2] * k[2]), -s * k[2] + c * k[0] * k[1],
                    s * k[1] + c * k[0] * k[2],          s * k[2] + c * k[0] * k[1],
                    1 - c * (k[0] * k[0] + k[2] * k[2]), -s * k[0] + c * k[1] * k[2],
                    -s * k[1] + c * k[0] * k[2],         s * k[0] + c * k[1] * k[2],
                    1 - c * (k[0] * k[0] + k[1] * k[1])};
-    double out[9];
+    memcpy(E, M, sizeof M);
+}
+
+// R <- exp([w]x) R
+static void rotate(double* R, const double* w) {
+    double E[9], out[9];
+    susp_rotation(w, E);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             out[3 * i + j] = E[3 * i] * R[j] + E[3 * i + 1] * R[3 + j] + E[3 * i + 2] * R[6 + j];

@@ -64,6 +64,8 @@ void susp_spindle_design(const ch_susp_geometry* g, double* a);
 void susp_strut_axis(const ch_susp_geometry* g, double* a);
 // the upright's point at the contact patch at design, and the wheel's loaded radius
 void susp_contact_design(const ch_susp_geometry* g, double* c, double* radius);
+// the rotation matrix exp([w]x) (Rodrigues' formula), row-major
+void susp_rotation(const double* w, double* E);
 // the contact patch at a pose
 void susp_contact(const ch_susp_geometry* g, const ch_susp_pose* p, double* c);
 // the pose's twist per unit travel and per unit rack: J q' = -dr/ds (v then omega)
