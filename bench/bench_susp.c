@@ -5,6 +5,7 @@
 //   and aligning moment): < 0.1 ms
 // The whole `chassis suspension` analysis of the vehicle is timed apart. Each figure is the
 // best CPU time of several repetitions. Run: tools/bench bench_susp [VEHICLE]
+#define _GNU_SOURCE
 #include <math.h>
 #include <stdio.h>
 
