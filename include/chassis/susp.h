@@ -38,6 +38,9 @@ typedef struct ch_susp_geometry {
     ch_susp_arm spring_on;
     double damper_body[3], damper_arm[3];
     ch_susp_arm damper_on;
+    double pushrod_arm[3], pushrod_rocker[3];
+    ch_susp_arm pushrod_on;
+    double rocker_front[3], rocker_rear[3];
     double wheel_centre[3];
     double camber, toe;          // [rad] static: top outward, toe-in positive
     double bushing[6];           // [N/m] x, y, z; [N m/rad] about x, y, z

@@ -11,8 +11,9 @@ extern "C" {
 /// The layouts built: double wishbone, MacPherson strut.
 typedef enum ch_susp_kind { CH_SUSP_DOUBLE_WISHBONE = 0, CH_SUSP_MACPHERSON } ch_susp_kind;
 
-/// Which arm a spring or damper acts on (double wishbone).
-typedef enum ch_susp_arm { CH_SUSP_LOWER_ARM = 0, CH_SUSP_UPPER_ARM } ch_susp_arm;
+/// What a spring, damper or push rod acts on (double wishbone): an arm, or the rocker that a
+/// push rod (or pull rod) from an arm turns.
+typedef enum ch_susp_arm { CH_SUSP_LOWER_ARM = 0, CH_SUSP_UPPER_ARM, CH_SUSP_ROCKER } ch_susp_arm;
 
 /// One joint as the file gives it: [x, y, z] with x behind the unit's reference point (as
 /// every position of the file), y to the left of the centre plane, z above the ground [m];
@@ -35,6 +36,9 @@ typedef struct ch_susp_hardpoints {
     ch_susp_arm spring_on;
     ch_susp_point damper_body, damper_arm; // double wishbone: the damper's mounts
     ch_susp_arm damper_on;
+    ch_susp_point pushrod_arm, pushrod_rocker; // double wishbone: the push (pull) rod's joints
+    ch_susp_arm pushrod_on;                    // the arm it starts from (lower or upper)
+    ch_susp_point rocker_front, rocker_rear;   // two points of the rocker's pivot axis
     ch_susp_point wheel_centre;
     double bushing[6]; // [N/m] x, y, z and [N m/rad] about x, y, z, of each inner bushing
 } ch_susp_hardpoints;

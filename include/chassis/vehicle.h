@@ -502,7 +502,7 @@ typedef enum ch_category {
     CH_CAT_O1, CH_CAT_O2, CH_CAT_O3, CH_CAT_O4, CH_CAT_L3, CH_CAT_OTHER
 } ch_category;
 
-#define CH_FILLED_WORDS 464 // one bit per 4 bytes of a ch_vehicle's parameters
+#define CH_FILLED_WORDS 480 // one bit per 4 bytes of a ch_vehicle's parameters
 
 typedef struct ch_vehicle {
     char name[CH_NAME_LEN];

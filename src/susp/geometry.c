@@ -35,7 +35,12 @@ ch_status ch_susp_geometry_of_axle(const ch_axle* ax, ch_susp_geometry* g, ch_er
     CONVERT(damper_body);
     CONVERT(damper_arm);
     CONVERT(wheel_centre);
+    CONVERT(pushrod_arm);
+    CONVERT(pushrod_rocker);
+    CONVERT(rocker_front);
+    CONVERT(rocker_rear);
 #undef CONVERT
+    g->pushrod_on = h->pushrod_on;
     g->spring_on = h->spring_on;
     g->damper_on = h->damper_on;
     if (h->damper_body.n == 0)
@@ -56,7 +61,8 @@ ch_susp_geometry ch_susp_mirror(const ch_susp_geometry* g) {
     double* pts[] = {m.upper_front,   m.upper_rear,    m.upper_outer, m.lower_front,
                      m.lower_rear,    m.lower_outer,   m.tie_rod_inner, m.tie_rod_outer,
                      m.strut_top,     m.strut_lower,   m.spring_body, m.spring_arm,
-                     m.damper_body,   m.damper_arm,    m.wheel_centre};
+                     m.damper_body,   m.damper_arm,    m.wheel_centre, m.pushrod_arm,
+                     m.pushrod_rocker, m.rocker_front,  m.rocker_rear};
     for (size_t i = 0; i < sizeof pts / sizeof pts[0]; i++)
         pts[i][1] = -pts[i][1];
     return m;

@@ -14,14 +14,35 @@ static void point_rate(const ch_susp_pose* p, const double* dq, const double* P,
         out[k] = dq[k] + w[k];
 }
 
+// the point m0 turned by phi about the axis through c along the unit vector e (Rodrigues):
+// m = m0 cos phi + (e x m0) sin phi + e (e . m0)(1 - cos phi), relative to c
+static void turn_about(const double* c, const double* e, double phi, const double* point0,
+                       double* out) {
+    double m0[3], exm[3];
+    v3_sub(point0, c, m0);
+    v3_cross(e, m0, exm);
+    double cp = cos(phi), sp = sin(phi), em = v3_dot(e, m0);
+    for (int k = 0; k < 3; k++)
+        out[k] = c[k] + m0[k] * cp + exm[k] * sp + e[k] * em * (1 - cp);
+}
+
+// the unit vector from a to b
+static void unit_from(const double* a, const double* b, double* e) {
+    v3_sub(b, a, e);
+    v3_scale(e, 1.0 / v3_norm(e));
+}
+
 // a mount on an arm: the arm turns about its pivots' axis by the angle its ball joint has
 // turned; the mount's position and its velocity from the ball joint's velocity
-static void arm_mount(const double* front, const double* rear, const double* outer0,
-                      const double* outer, const double* outer_rate, const double* mount0,
-                      double* mount, double* mount_rate) {
-    double e[3], u0[3], u[3];
-    v3_sub(rear, front, e);
-    v3_scale(e, 1.0 / v3_norm(e));
+static void on_arm(const ch_susp_geometry* g, const ch_susp_pose* p, const double* dq,
+                   ch_susp_arm on, const double* mount0, double* mount, double* mount_rate) {
+    const double* front = on == CH_SUSP_UPPER_ARM ? g->upper_front : g->lower_front;
+    const double* rear = on == CH_SUSP_UPPER_ARM ? g->upper_rear : g->lower_rear;
+    const double* outer0 = on == CH_SUSP_UPPER_ARM ? g->upper_outer : g->lower_outer;
+    double outer[3], outer_rate[3], e[3], u0[3], u[3];
+    susp_place(p, outer0, outer, NULL);
+    point_rate(p, dq, outer, outer_rate);
+    unit_from(front, rear, e);
     v3_sub(outer0, front, u0);
     v3_sub(outer, front, u);
     double a0 = v3_dot(u0, e), a = v3_dot(u, e);
@@ -31,14 +52,7 @@ static void arm_mount(const double* front, const double* rear, const double* out
     }
     double c[3];
     v3_cross(u0, u, c);
-    double phi = atan2(v3_dot(e, c), v3_dot(u0, u));
-    // Rodrigues: m = m0 cos phi + (e x m0) sin phi + e (e . m0)(1 - cos phi), about front
-    double m0[3], exm[3];
-    v3_sub(mount0, front, m0);
-    v3_cross(e, m0, exm);
-    double cp = cos(phi), sp = sin(phi), em = v3_dot(e, m0);
-    for (int k = 0; k < 3; k++)
-        mount[k] = front[k] + m0[k] * cp + exm[k] * sp + e[k] * em * (1 - cp);
+    turn_about(front, e, atan2(v3_dot(e, c), v3_dot(u0, u)), mount0, mount);
     // phi' = (e x u) . O' / |u|^2; M' = phi' e x (M - front)
     double exu[3], rm[3], w[3];
     v3_cross(e, u, exu);
@@ -49,27 +63,72 @@ static void arm_mount(const double* front, const double* rear, const double* out
         mount_rate[k] = rate * w[k];
 }
 
+// a mount on the rocker: the push rod from its arm keeps its length to the rocker's joint K,
+// which turns by beta on its circle about the rocker's axis (centre C, radius r, in the
+// directions u, v = e x u): A cos(beta) + B sin(beta) = D with A = (P - C).u,
+// B = (P - C).v, D = (|P - C|^2 + r^2 - l^2) / 2r, the root nearest the design position
+static ch_status on_rocker(const ch_susp_geometry* g, const ch_susp_pose* p, const double* dq,
+                           const double* mount0, double* mount, double* mount_rate,
+                           ch_error* err) {
+    double P[3], Pr[3], e[3], C[3], u[3], v[3], d[3];
+    on_arm(g, p, dq, g->pushrod_on, g->pushrod_arm, P, Pr);
+    unit_from(g->rocker_front, g->rocker_rear, e);
+    v3_sub(g->pushrod_rocker, g->rocker_front, d);
+    double ax = v3_dot(d, e);
+    for (int k = 0; k < 3; k++)
+        C[k] = g->rocker_front[k] + ax * e[k];
+    v3_sub(g->pushrod_rocker, C, u);
+    double r = v3_norm(u);
+    v3_scale(u, 1.0 / r);
+    v3_cross(e, u, v);
+    double pc[3], l0[3];
+    v3_sub(P, C, pc);
+    v3_sub(g->pushrod_arm, g->pushrod_rocker, l0);
+    double A = v3_dot(pc, u), B = v3_dot(pc, v);
+    double D = (v3_dot(pc, pc) + r * r - v3_dot(l0, l0)) / (2 * r), R = hypot(A, B);
+    if (!(fabs(D) <= R))
+        return ch_error_set(err, CH_E_NUMERIC, NULL, 0, NULL,
+                            "the push rod cannot reach the rocker (the rocker locks up)");
+    double base = atan2(B, A), half = acos(D / R);
+    double b1 = remainder(base + half, 2 * CH_PI), b2 = remainder(base - half, 2 * CH_PI);
+    double beta = fabs(b1) < fabs(b2) ? b1 : b2;
+    double K[3], kc[3], exk[3], pk[3];
+    for (int k = 0; k < 3; k++)
+        K[k] = C[k] + r * (cos(beta) * u[k] + sin(beta) * v[k]);
+    v3_sub(K, C, kc);
+    v3_cross(e, kc, exk);
+    v3_sub(P, K, pk);
+    // (P - K) . (P' - K') = 0 with K' = beta' e x (K - C)
+    double rate = v3_dot(pk, Pr) / v3_dot(pk, exk);
+    turn_about(g->rocker_front, e, beta, mount0, mount);
+    double mc[3], w[3];
+    v3_sub(mount, g->rocker_front, mc);
+    v3_cross(e, mc, w);
+    for (int k = 0; k < 3; k++)
+        mount_rate[k] = rate * w[k];
+    return CH_OK;
+}
+
 // a spring's or damper's length between its body mount and its arm mount, and its rate
-static void strut_length(const ch_susp_geometry* g, const ch_susp_pose* p, const double* dq,
-                         ch_susp_arm on, const double* body, const double* arm0, double* length,
-                         double* rate) {
-    double M[3], Mr[3];
+static ch_status strut_length(const ch_susp_geometry* g, const ch_susp_pose* p, const double* dq,
+                              ch_susp_arm on, const double* body, const double* arm0,
+                              double* length, double* rate, ch_error* err) {
+    double M[3] = {0, 0, 0}, Mr[3] = {0, 0, 0};
     if (g->kind == CH_SUSP_MACPHERSON) {
         susp_place(p, g->strut_lower, M, NULL);
         point_rate(p, dq, M, Mr);
+    } else if (on == CH_SUSP_ROCKER) {
+        ch_status s = on_rocker(g, p, dq, arm0, M, Mr, err);
+        if (s != CH_OK)
+            return s;
     } else {
-        const double* f = on == CH_SUSP_UPPER_ARM ? g->upper_front : g->lower_front;
-        const double* r = on == CH_SUSP_UPPER_ARM ? g->upper_rear : g->lower_rear;
-        const double* o0 = on == CH_SUSP_UPPER_ARM ? g->upper_outer : g->lower_outer;
-        double O[3], Or[3];
-        susp_place(p, o0, O, NULL);
-        point_rate(p, dq, O, Or);
-        arm_mount(f, r, o0, O, Or, arm0, M, Mr);
+        on_arm(g, p, dq, on, arm0, M, Mr);
     }
     double d[3];
     v3_sub(M, body, d);
     *length = v3_norm(d);
     *rate = v3_dot(d, Mr) / *length;
+    return CH_OK;
 }
 
 ch_status ch_susp_evaluate(const ch_susp_geometry* g, const ch_susp_pose* p, double travel,
@@ -102,10 +161,12 @@ ch_status ch_susp_evaluate(const ch_susp_geometry* g, const ch_susp_pose* p, dou
     s->scrub_radius = g->side * (C[1] - K[1]);
     s->trail = K[0] - C[0];
     double rs, rd;
-    strut_length(g, p, dq, g->spring_on, g->kind == CH_SUSP_MACPHERSON ? g->strut_top : g->spring_body,
-                 g->spring_arm, &s->spring_length, &rs);
-    strut_length(g, p, dq, g->damper_on, g->kind == CH_SUSP_MACPHERSON ? g->strut_top : g->damper_body,
-                 g->damper_arm, &s->damper_length, &rd);
+    int mp = g->kind == CH_SUSP_MACPHERSON;
+    if ((st = strut_length(g, p, dq, g->spring_on, mp ? g->strut_top : g->spring_body,
+                           g->spring_arm, &s->spring_length, &rs, err)) != CH_OK ||
+        (st = strut_length(g, p, dq, g->damper_on, mp ? g->strut_top : g->damper_body,
+                           g->damper_arm, &s->damper_length, &rd, err)) != CH_OK)
+        return st;
     s->motion_ratio_spring = -rs;
     s->motion_ratio_damper = -rd;
     // the front view: the upright turns about x at omega_x per unit travel; the contact

@@ -25,7 +25,8 @@ static const point_rule rules[] = {
     P(lower_outer, NEED_DW | NEED_MP), P(tie_rod_inner, NEED_DW | NEED_MP),
     P(tie_rod_outer, NEED_DW | NEED_MP), P(strut_top, NEED_MP), P(strut_lower, NEED_MP),
     P(spring_body, NEED_DW),   P(spring_arm, NEED_DW),    P(damper_body, ALLOW_DW),
-    P(damper_arm, ALLOW_DW),   P(wheel_centre, NEED_DW | NEED_MP),
+    P(damper_arm, ALLOW_DW),   P(wheel_centre, NEED_DW | NEED_MP), P(pushrod_arm, ALLOW_DW),
+    P(pushrod_rocker, ALLOW_DW), P(rocker_front, ALLOW_DW), P(rocker_rear, ALLOW_DW),
 };
 #undef P
 #define N_RULES ((int)(sizeof rules / sizeof rules[0]))
@@ -98,6 +99,29 @@ static ch_status check_axle(ch_vehicle* v, const ch_axle* ax, const char* ak, ch
             return ch_vehicle_fail(v, err, key, "lies on the %s arm's pivot axis: an arm of zero "
                                    "length", arms[a]);
         }
+    // a rocker: the push rod's joints and its axis, and something on it
+    int on_rocker = dw && (h->spring_on == CH_SUSP_ROCKER ||
+                           (h->damper_on == CH_SUSP_ROCKER && h->damper_arm.n > 0));
+    const ch_susp_point* rocker[4] = {&h->pushrod_arm, &h->pushrod_rocker, &h->rocker_front,
+                                      &h->rocker_rear};
+    const char* rocker_keys[4] = {"pushrod_arm", "pushrod_rocker", "rocker_front", "rocker_rear"};
+    for (int k = 0; k < 4; k++) {
+        snprintf(key, sizeof key, "%s.hardpoints.%s", ak, rocker_keys[k]);
+        if (on_rocker && rocker[k]->n == 0)
+            return ch_vehicle_fail(v, err, key, "a spring or damper on the rocker needs this joint");
+        if (!on_rocker && rocker[k]->n > 0)
+            return ch_vehicle_fail(v, err, key, "no spring or damper is on the rocker (spring_on, "
+                                   "damper_on)");
+    }
+    if (on_rocker && h->pushrod_on == CH_SUSP_ROCKER) {
+        snprintf(key, sizeof key, "%s.hardpoints.pushrod_on", ak);
+        return ch_vehicle_fail(v, err, key, "the push rod starts from the lower or the upper arm");
+    }
+    if (on_rocker && from_axis(h->rocker_front.p, h->rocker_rear.p, h->pushrod_rocker.p) < SAME_POINT) {
+        snprintf(key, sizeof key, "%s.hardpoints.pushrod_rocker", ak);
+        return ch_vehicle_fail(v, err, key, "lies on the rocker's pivot axis: a rocker arm of zero "
+                               "length");
+    }
     if (!(h->wheel_centre.p[1] > 0)) {
         snprintf(key, sizeof key, "%s.hardpoints.wheel_centre", ak);
         return ch_vehicle_fail(v, err, key, "the joints are the left wheel's: y must be positive "

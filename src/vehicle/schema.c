@@ -225,7 +225,7 @@ static SCHEMA(damper_table_schema, "damper_table",
 //---------------------------------- suspension hardpoints ---------------------------------------
 
 static const char* const susp_kind_names[] = {"double-wishbone", "macpherson", NULL};
-static const char* const susp_arm_names[] = {"lower", "upper", NULL};
+static const char* const susp_arm_names[] = {"lower", "upper", "rocker", NULL};
 
 #define BUSHING(i, k, d, text, def) \
     NUM(ch_susp_hardpoints, bushing[i], k, d, "", text, DEF(def), GT(0), LE(1e10))
@@ -272,13 +272,22 @@ static const ch_field susp_hardpoint_fields[] = {
     POINT(spring_body, "spring_body", "double wishbone: the spring's mount on the body"),
     POINT(spring_arm, "spring_arm", "double wishbone: the spring's mount on its arm"),
     ENUM(ch_susp_hardpoints, spring_on, "spring_on", susp_arm_names,
-         "double wishbone: the arm that carries the spring, lower or upper", DEF(CH_SUSP_LOWER_ARM)),
+         "double wishbone: what carries the spring's arm mount, lower or upper (arm), or rocker",
+         DEF(CH_SUSP_LOWER_ARM)),
     POINT(damper_body, "damper_body", "double wishbone: the damper's mount on the body (the "
           "spring's when absent)"),
     POINT(damper_arm, "damper_arm", "double wishbone: the damper's mount on its arm (the spring's "
           "when absent)"),
     ENUM(ch_susp_hardpoints, damper_on, "damper_on", susp_arm_names,
-         "double wishbone: the arm that carries the damper", DEF(CH_SUSP_LOWER_ARM)),
+         "double wishbone: what carries the damper's arm mount, lower, upper or rocker",
+         DEF(CH_SUSP_LOWER_ARM)),
+    POINT(pushrod_arm, "pushrod_arm", "double wishbone with a rocker: the push (or pull) rod's "
+          "joint on its arm"),
+    ENUM(ch_susp_hardpoints, pushrod_on, "pushrod_on", susp_arm_names,
+         "the arm the push rod starts from, lower or upper", DEF(CH_SUSP_LOWER_ARM)),
+    POINT(pushrod_rocker, "pushrod_rocker", "the push rod's joint on the rocker"),
+    POINT(rocker_front, "rocker_front", "a point of the rocker's pivot axis on the body"),
+    POINT(rocker_rear, "rocker_rear", "another point of the rocker's pivot axis"),
     POINT(wheel_centre, "wheel_centre", "the wheel centre; the spindle's axis follows from the "
           "axle's camber and toe"),
     GROUP("bushing", susp_bushing_schema, "the arms' inner bushings", OPTIONAL),

@@ -376,3 +376,50 @@ Test(susp_kinematics, a_travel_beyond_reach_is_an_error) {
     cr_expect(strstr(err.msg, "travel") != NULL, "message: %s", err.msg);
     ch_vehicle_free(v);
 }
+
+Test(susp_kinematics, a_rocker_multiplies_the_push_rods_ratio_by_its_arms) {
+    // a push rod from the lower arm to a bell crank on the body, each rod square to its
+    // crank arm at design (the rocker's axis along x): the rocker turns at the push rod's
+    // compression rate / r1, and the spring on the other arm (r2) compresses at that times r2
+    ch_susp_geometry g = wishbone(0.40, 0.48, 0.45, 0.12, 0.14, 0.30);
+    const double r1 = 0.06, r2 = 0.09;
+    set3(g.pushrod_arm, 0, 0.65, 0.12 + 0.02 * 0.35 / 0.40);
+    set3(g.pushrod_rocker, 0, 0.55, 0.60);
+    double d[2] = {g.pushrod_rocker[1] - g.pushrod_arm[1], g.pushrod_rocker[2] - g.pushrod_arm[2]};
+    double nd = hypot(d[0], d[1]), n[2] = {d[1] / nd, -d[0] / nd}; // square to the push rod
+    double C[3] = {0, 0.55 - r1 * n[0], 0.60 - r1 * n[1]};
+    set3(g.rocker_front, 0.05, C[1], C[2]);
+    set3(g.rocker_rear, -0.05, C[1], C[2]);
+    double m[2] = {-n[1], n[0]}; // the spring's crank arm, square to the first
+    set3(g.spring_arm, 0, C[1] + r2 * m[0], C[2] + r2 * m[1]);
+    set3(g.spring_body, 0, g.spring_arm[1] - 0.25 * n[0], g.spring_arm[2] - 0.25 * n[1]);
+    g.spring_on = CH_SUSP_ROCKER;
+    memcpy(g.damper_arm, g.spring_arm, sizeof g.damper_arm);
+    memcpy(g.damper_body, g.spring_body, sizeof g.damper_body);
+    g.damper_on = CH_SUSP_ROCKER;
+    g.pushrod_on = CH_SUSP_LOWER_ARM;
+    // the push rod alone, as a spring from the lower arm to the rocker's joint held still
+    ch_susp_geometry rod = g;
+    memcpy(rod.spring_arm, g.pushrod_arm, sizeof rod.spring_arm);
+    memcpy(rod.spring_body, g.pushrod_rocker, sizeof rod.spring_body);
+    rod.spring_on = rod.damper_on = CH_SUSP_LOWER_ARM;
+    ch_susp_pose p;
+    ch_susp_state a, b;
+    solve(&g, 0, &p, &a);
+    solve(&rod, 0, &p, &b);
+    CH_EXPECT_REL(fabs(a.motion_ratio_spring), fabs(b.motion_ratio_spring) * r2 / r1, 1e-12,
+                  "rocker ratio");
+    cr_expect(b.motion_ratio_spring > 0.3, "the push rod compresses in bump (%g)",
+              b.motion_ratio_spring);
+    CH_EXPECT_ABS(a.spring_length, 0.25, 1e-15, "the spring's length at design");
+    // over the travel, the ratio is the rate of the solved length
+    const double h = 1e-5;
+    for (double s = -0.06; s <= 0.0601; s += 0.03) {
+        ch_susp_state mid, lo, hi;
+        solve(&g, s, &p, &mid);
+        solve(&g, s - h, &p, &lo);
+        solve(&g, s + h, &p, &hi);
+        CH_EXPECT_ABS(mid.motion_ratio_spring, -(hi.spring_length - lo.spring_length) / (2 * h),
+                      1e-7, "rocker motion ratio");
+    }
+}

@@ -92,6 +92,10 @@ Test(susp_vehicle, hardpoints_are_checked_at_their_keys) {
                "axles[0].hardpoints.wheel_centre", "y must be positive");
     load_error("axles[0].hardpoints.kind=multi-link", "axles[0].hardpoints.kind",
                "double-wishbone, macpherson");
+    load_error("axles[0].hardpoints.spring_on=rocker", "axles[0].hardpoints.pushrod_arm",
+               "a spring or damper on the rocker needs this joint");
+    load_error("axles[0].hardpoints.rocker_front=[0, 0.5, 0.6]", "axles[0].hardpoints.rocker_front",
+               "no spring or damper is on the rocker");
 }
 
 Test(susp_vehicle, a_geometry_that_locks_up_is_named_at_the_axle) {
