@@ -77,23 +77,22 @@ static const ch_analysis_option options[] = {
      .help = "the wheel travel swept, FROM to TO mm (bump positive) in N points"},
 };
 
-static const ch_output_row design_rows[] = {
-    {"axles[0].anti_dive_percent", NULL},
-    {"axles[0].anti_squat_percent", NULL},
-    {"axles[0].ackermann_percent", NULL},
-    {"axles[0].compliance.toe_per_lateral_force_deg_per_kN", NULL},
-    {"axles[0].compliance.camber_per_lateral_force_deg_per_kN", NULL},
-    {"axles[0].compliance.toe_per_longitudinal_force_deg_per_kN", NULL},
-    {"axles[1].anti_dive_percent", NULL},
-    {"axles[1].anti_squat_percent", NULL},
-    {"axles[1].compliance.toe_per_lateral_force_deg_per_kN", NULL},
-    {"axles[1].compliance.camber_per_lateral_force_deg_per_kN", NULL},
-    {"axles[1].compliance.toe_per_longitudinal_force_deg_per_kN", NULL},
-};
+#define AXLE_ROWS(i)                                                                               \
+    {"axles[" #i "].anti_dive_percent", NULL}, {"axles[" #i "].anti_squat_percent", NULL},         \
+        {"axles[" #i "].ackermann_percent", NULL},                                                 \
+        {"axles[" #i "].spring_length_m", NULL},                                                   \
+        {"axles[" #i "].compliance.toe_per_lateral_force_deg_per_kN", NULL},                       \
+        {"axles[" #i "].compliance.camber_per_lateral_force_deg_per_kN", NULL},                    \
+        {"axles[" #i "].compliance.toe_per_longitudinal_force_deg_per_kN", NULL}
+static const ch_output_row first_rows[] = {AXLE_ROWS(0)};
+static const ch_output_row second_rows[] = {AXLE_ROWS(1)};
+#undef AXLE_ROWS
 
 static const ch_report_table report_tables[] = {
-    {"Anti-dive, anti-squat, Ackermann and compliance (first and second axle with hardpoints)",
-     design_rows, (int)(sizeof design_rows / sizeof design_rows[0])},
+    {"The first axle with hardpoints, front to rear", first_rows,
+     (int)(sizeof first_rows / sizeof first_rows[0])},
+    {"The second axle with hardpoints", second_rows,
+     (int)(sizeof second_rows / sizeof second_rows[0])},
 };
 
 const ch_analysis ch_analysis_suspension = {

@@ -103,6 +103,11 @@ static const ch_output_field axle_fields[] = {
     {.key = "anti_squat_percent", .offset = offsetof(A, anti_squat), PERCENT,
      .doc = "anti-squat (rear) or anti-lift (front) under drive, the differential on the body "
             "(0: not driven)"},
+    {.key = "brake_share", .offset = offsetof(A, brake_share), .decimals = CH_DEC(3),
+     .doc = "the axle's share of the brake force (the file's brake.share, or from its brakes)",
+     .absent = "no brake share"},
+    {.key = "drive_share", .offset = offsetof(A, drive_share), .decimals = CH_DEC(3),
+     .doc = "the axle's share of the drive force (the driven axles share it equally)"},
     {.key = "ackermann_percent", .offset = offsetof(A, ackermann), PERCENT,
      .present = has_ackermann, .flags = CH_OUT_ABSENT_NULL,
      .doc = "the linkage's toe-out at the inner angle per exact Ackermann's (G&M 25.1)",
