@@ -1,7 +1,8 @@
 // The kinematic quantities of a wheel at a solved pose (G&M 25.13, 26; Milliken ch. 17 for the
 // constructions): the wheel's angles from the spindle's axis, the steering axis through the
 // ball joints (the top mount for a MacPherson strut) and its ground point, the springs'
-// lengths through the arms' rotation, and, from the pose's rate per unit travel (J q' = e6),
+// lengths through the arms' rotation (and a push rod's rocker), and, from the pose's rate per
+// unit travel (J q' = e6),
 // the motion ratios, the instant centres and the roll centre.
 #include "susp/susp_internal.h"
 
