@@ -48,3 +48,8 @@ target_compile_definitions(bench_sim PRIVATE
 # lap: the envelope at 30 speeds and a quasi-steady lap of Monza at 1 m (bench_lap [VEHICLE])
 add_executable(bench_lap bench_lap.c)
 target_link_libraries(bench_lap PRIVATE chassis_static chassis_flags)
+
+# suspension: a 201-point kinematic sweep of a double wishbone and an axle's compliance
+# (bench_susp [VEHICLE])
+add_executable(bench_susp bench_susp.c)
+target_link_libraries(bench_susp PRIVATE chassis_static chassis_flags)

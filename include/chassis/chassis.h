@@ -30,5 +30,6 @@
 #include "chassis/lap.h"
 #include "chassis/output.h"
 #include "chassis/analysis.h"
+#include "chassis/susp.h"
 
 #endif
