@@ -126,6 +126,9 @@ typedef struct ch_sim_manoeuvre_params {
                                // 13.5 deg/s at 80 km/h), the J-turn's and fishhook's
     double brake_pedal;        // [0, 1] the brake step of brake-straight, brake-in-turn
     double direction;          // +1 (default) a first steer or turn to the left, -1 right
+    double train;              // > 0: the steer of the whole train's steady turn (the
+                               // articulated model's, for --model articulated); NAN or 0
+                               // (default): the motor unit's of ch. 25
 } ch_sim_manoeuvre_params;
 
 /// Every field NAN (the standard's value).

@@ -97,7 +97,7 @@ const char* ch_sim_manoeuvre_description(const char* name) {
 void ch_sim_manoeuvre_params_init(ch_sim_manoeuvre_params* p) {
     p->speed = p->duration = p->amplitude = p->target_lateral_acc = NAN;
     p->path_radius = p->mu = p->split_mu_left = p->split_mu_right = NAN;
-    p->steer_rate = p->brake_pedal = p->direction = NAN;
+    p->steer_rate = p->brake_pedal = p->direction = p->train = NAN;
 }
 
 ch_status sim_manoeuvre_new(const char* name, ch_sim_metrics_kind kind, ch_sim_manoeuvre** out,

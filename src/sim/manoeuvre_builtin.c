@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "chassis/chassis.h"
+#include "sim/art_steer.h"
 #include "sim/manoeuvre_internal.h"
 
 #define DEG (CH_PI / 180)
@@ -39,6 +40,8 @@ static void ramp(ch_sim_table* tab, double t0, double a, double rate) {
 // the steering-wheel angle of the steady lateral acceleration ay at speed (ch. 25)
 static ch_status steady(const built* b, double speed, double ay, double* sw, double* k,
                         ch_error* err) {
+    if (b->p.train > 0 && b->v->n_units > 1) // the whole train (art_steer.c)
+        return sim_train_steady_steer(b->v, speed, ay, sw, k, err);
     return sim_vehicle_steady_steer(b->v, speed, ay, sw, k, err);
 }
 

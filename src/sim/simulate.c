@@ -109,6 +109,7 @@ static ch_status single(const ch_vehicle* v, ch_sim_model* model,
     ch_sim_manoeuvre_params p;
     ch_sim_manoeuvre_params_init(&p);
     p.speed = o->speed;
+    p.train = o->model == CH_SIM_ARTICULATED;
     ch_sim_manoeuvre* man = NULL;
     ch_status st = make_manoeuvre(v, o, &p, &man, err);
     if (st != CH_OK) return st;
@@ -156,6 +157,7 @@ static ch_status sine_dwell(const ch_vehicle* v, ch_sim_model* model,
     ch_sim_manoeuvre_params_init(&p);
     p.speed = isfinite(o->speed) ? o->speed : 80.0 / CH_KMH_PER_MPS;
     p.steer_rate = 13.5 * CH_RAD_PER_DEG; // UN R140 Annex 3: the slowly increasing steer
+    p.train = o->model == CH_SIM_ARTICULATED;
     ch_sim_manoeuvre* sis = NULL;
     ch_status st = ch_sim_manoeuvre_builtin("ramp-steer", v, &p, &sis, err);
     if (st != CH_OK) return st;
