@@ -4,8 +4,9 @@
 //
 // State: the positions q = [X, Y, psi, theta_2..theta_n, phi_1..phi_n], the generalised
 // speeds w = [u, v, r, theta_2'..theta_n', phi_1'..phi_n'] in the same order (w_i is the rate
-// of q_i but for u, v, the motor unit's velocity in its own axes), then, with transient slip,
-// the lagged slip angle of each wheel station.
+// of q_i but for u, v, the motor unit's velocity in its own axes), the spin omega of each
+// wheel station, then, with transient slip, the lagged slip angle and the lagged longitudinal
+// slip of each wheel station.
 #ifndef CHASSIS_SIM_ART_MODEL_H
 #define CHASSIS_SIM_ART_MODEL_H
 
@@ -14,6 +15,10 @@
 
 #define ART_MAX_W (3 + 2 * CH_MAX_UNITS) // generalised speeds
 #define ART_LOW_SPEED 0.1                // [m/s] the least speed a slip angle divides by
+#define ART_KAPPA_SPEED 1.0 // [m/s] the least speed a kinematic longitudinal slip divides by
+                            // (as the 14-DOF model's V_LOW)
+#define ART_OMEGA_HOLD 1.0  // [rad/s] a brake's or the rolling resistance's torque falls
+                            // linearly to 0 below this spin (as the 14-DOF model's)
 #define ART_FIFTH_WHEEL_ROLL 1.0e7 // [N m/rad] assumed where hitch.roll_stiffness is not
                                    // given: a fifth wheel with the frames at it (docs/sim.md)
 
@@ -27,6 +32,9 @@ typedef struct art_wheel {
     double c_lin;       // [N/rad] linear cornering stiffness of the station (linear_tires)
     double mu_x;        // [-] peak longitudinal friction at the static load
     double sigma;       // [m] lateral relaxation length
+    double sigma_k;     // [m] longitudinal relaxation length
+    double c_kappa;     // [N] longitudinal slip stiffness of the station (linear_tires)
+    double jw;          // [kg m^2] spin inertia of the station's wheels (twin: both)
     double radius;      // [m] rolling radius
     double steer;       // [-] road-wheel angle per steering-wheel angle (0: unsteered)
     double f0, k_roll;  // rolling resistance f0 + K V^2
@@ -55,7 +63,9 @@ typedef struct art_unit {
 typedef struct art_model {
     int n_units, n_wheels;
     int nw;             // generalised speeds 3 + (n - 1) + n
-    int i_lag;          // first lag slot (n_states when none)
+    int i_om;           // the first wheel spin's slot (2 nw)
+    int i_lag;          // first lag slot (n_states when none): the slip angles, then from
+    int i_kap;          // i_kap the longitudinal slips
     art_unit un[CH_MAX_UNITS];
     art_wheel wh[CH_SIM_MAX_WHEELS];
     int n_motor_wheels; // stations of the motor unit (2 per axle, first)
@@ -89,6 +99,9 @@ typedef struct art_eval {
     double wdot[ART_MAX_W];
     double fz[CH_SIM_MAX_WHEELS], fx[CH_SIM_MAX_WHEELS], fy[CH_SIM_MAX_WHEELS];
     double alpha[CH_SIM_MAX_WHEELS], mu[CH_SIM_MAX_WHEELS], delta[CH_SIM_MAX_WHEELS];
+    double kappa[CH_SIM_MAX_WHEELS], omega[CH_SIM_MAX_WHEELS], mz[CH_SIM_MAX_WHEELS];
+    double vxw[CH_SIM_MAX_WHEELS]; // [m/s] the contact's speed along the wheel's heading
+    double j_drive[CH_SIM_MAX_WHEELS]; // [kg m^2] the driveline's inertia at each station
     double drive_torque[CH_SIM_MAX_WHEELS], brake_torque[CH_SIM_MAX_WHEELS];
     double hitch_force[CH_MAX_UNITS][2]; // [N] on unit k from the unit before it, earth axes
     double engine_speed, master_pressure;
@@ -102,6 +115,20 @@ static inline int art_q_phi(const art_model* a, int k) { return 3 + (a->n_units 
 static inline int art_w(const art_model* a, int i) { return a->nw + i; } // slot of w_i
 
 void art_kinematics(const art_model* a, const double* y, art_kin* k);
+/// The drive and brake torques of every station at the spins omega (art_wheels.c): the
+/// commanded longitudinal force by the drive or brake shares, or the driveline at the throttle
+/// and the brakes at the pedal; e->drive_torque, brake_torque, j_drive, engine_speed,
+/// master_pressure, braking.
+void art_wheel_torques(const art_model* a, const ch_sim_controls* u, const double* omega,
+                       art_eval* e);
+/// The tire forces of station i in its wheel's axes at load fz, slip angle alpha, longitudinal
+/// slip kappa, road friction mu and forward speed vx (art_wheels.c): fx, fy [N], mz [N m].
+void art_tire_forces(const art_model* a, int i, double fz, double alpha, double kappa, double mu,
+                     double vx, double* fx, double* fy, double* mz);
+/// The wheel spins' (23.4) and the lagged longitudinal slips' rates into e->f (art_wheels.c).
+void art_spin_rates(const art_model* a, const double* y, art_eval* e);
+/// The sign a brake or the rolling resistance takes against the spin omega, held at rest.
+double art_hold(double omega);
 /// The whole evaluation at (y, u). No allocation.
 void art_eval_at(const ch_sim_model* m, const double* y, const ch_sim_controls* u, art_eval* e);
 
@@ -115,6 +142,7 @@ ch_status art_initial(const ch_sim_model* m, double speed, const ch_sim_controls
                       ch_error* err);
 void art_position_rates(const ch_sim_model* m, const double* y, double* dqdt);
 void art_lag_rates(const ch_sim_model* m, const double* y, double* lambda);
+void art_lag_coupling(const ch_sim_model* m, const double* y, int* slot, double* gain);
 
 /// Hold every unit's roll at zero (the roll made rigid: its rates stay 0), for the comparison
 /// with the linear model of 25.17-25.18, which has no roll. m must be an articulated model.

@@ -67,7 +67,8 @@ void art_signals(const ch_sim_model* m, double t, const double* y, const ch_sim_
         s->fy[i] = e.fy[i];
         s->alpha[i] = e.alpha[i];
         s->mu[i] = e.mu[i];
-        s->omega[i] = k->vx[i] / wh->radius;
+        s->omega[i] = e.omega[i];
+        s->kappa[i] = e.kappa[i];
         double cap = e.mu[i] * s->fz[i];
         s->mu_used[i] = cap > 0 ? hypot(e.fx[i], e.fy[i]) / cap : 0.0;
         s->drive_torque[i] = e.drive_torque[i];
@@ -99,7 +100,8 @@ ch_status art_initial(const ch_sim_model* m, double speed, const ch_sim_controls
     (void)err;
     const art_model* a = m->impl;
     for (int i = 0; i < m->n_states; i++) y[i] = 0.0;
-    y[a->nw] = speed; // straight running: every unit at speed, no slip, no roll
+    y[a->nw] = speed; // straight running: every unit at speed, no slip, no roll, the wheels
+    for (int i = 0; i < a->n_wheels; i++) y[a->i_om + i] = speed / a->wh[i].radius; // rolling
     return CH_OK;
 }
 
@@ -120,6 +122,18 @@ void art_lag_rates(const ch_sim_model* m, const double* y, double* lambda) {
     for (int i = 0; i < a->n_wheels; i++) {
         // the wheel's forward speed; the steer angle is left out (cos delta ~ 1)
         lambda[a->i_lag + i] = fmax(fabs(k.vx[i]), ART_LOW_SPEED) / a->wh[i].sigma;
+        lambda[a->i_kap + i] = fabs(k.vx[i]) / a->wh[i].sigma_k;
+    }
+}
+
+// the lagged longitudinal slip follows its wheel's spin: d(kappa')/d(omega) = R_e / sigma_k
+void art_lag_coupling(const ch_sim_model* m, const double* y, int* slot, double* gain) {
+    const art_model* a = m->impl;
+    (void)y;
+    if (!a->lag) return;
+    for (int i = 0; i < a->n_wheels; i++) {
+        slot[a->i_kap + i] = a->i_om + i;
+        gain[a->i_kap + i] = a->wh[i].radius / a->wh[i].sigma_k;
     }
 }
 

@@ -17,13 +17,6 @@
 
 static double dot2(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1]; }
 
-// a ramp through zero below the low-speed limit (as the single-track model), so that brakes
-// and rolling resistance hold a vehicle at rest instead of driving it backwards
-static double against(double speed) {
-    double s = speed / ART_LOW_SPEED;
-    return s > 1 ? 1 : s < -1 ? -1 : s;
-}
-
 void art_kinematics(const art_model* a, const double* y, art_kin* k) {
     int n = a->n_units, nw = a->nw;
     const double* w = y + nw;
@@ -73,69 +66,11 @@ void art_kinematics(const art_model* a, const double* y, art_kin* k) {
     }
 }
 
-// the longitudinal force of each station in its wheel's axes [N] (G&M 23.1-23.4, 24.1): the
-// commanded force by the drive or the brake shares, or the driveline's torque at the throttle
-// on the motor unit's driven wheels and the brakes' at the pedal on every wheel
-static void longitudinal(const art_model* a, const ch_sim_controls* u, const art_kin* k,
-                         art_eval* e, double* fx) {
-    int n = a->n_wheels;
-    e->engine_speed = e->master_pressure = 0.0;
-    memset(e->drive_torque, 0, sizeof e->drive_torque);
-    memset(e->brake_torque, 0, sizeof e->brake_torque);
-    if (isfinite(u->longitudinal_force)) {
-        double f = u->longitudinal_force;
-        for (int i = 0; i < n; i++) {
-            fx[i] = f * (f >= 0 ? a->wh[i].drive_share : a->wh[i].brake_share);
-            if (f >= 0) e->drive_torque[i] = fx[i] * a->wh[i].radius;
-            else e->brake_torque[i] = -fx[i] * a->wh[i].radius;
-        }
-        e->braking = f < 0;
-        return;
-    }
-    double omega[CH_SIM_MAX_WHEELS], pressure[CH_SIM_MAX_WHEELS], tb[CH_SIM_MAX_WHEELS];
-    for (int i = 0; i < n; i++) omega[i] = k->vx[i] / a->wh[i].radius;
-    sim_driveline_torques(&a->dl, u->throttle, u->gear, omega, e->drive_torque, &e->engine_speed);
-    double p = u->brake_pedal < 0 ? 0 : u->brake_pedal > 1 ? 1 : u->brake_pedal;
-    if (a->has_brakes) sim_brakes_torques(&a->br, p, tb, pressure, &e->master_pressure);
-    for (int i = 0; i < n; i++) {
-        if (i >= a->n_motor_wheels || !a->has_brakes) tb[i] = p * a->wh[i].brake_full;
-        e->drive_torque[i] += u->drive_torque[i];
-        e->brake_torque[i] = tb[i] + (u->brake_torque[i] > 0 ? u->brake_torque[i] : 0.0);
-        fx[i] = (e->drive_torque[i] - e->brake_torque[i] * against(k->vx[i])) / a->wh[i].radius;
-        e->braking |= e->brake_torque[i] > 0;
-    }
-}
-
-// the lateral force of station i [N] at its load, slip angle and road friction, in its wheel's
-// axes: the tire's pure lateral force (a right wheel mirrored, Fy_R(alpha) = -Fy(-alpha), as
-// src/handling does), twin tires two at half the load, the road's friction by Pacejka's
-// similarity method (F(alpha; mu) = mu F(alpha / mu), Pacejka 2012 ch. 4), reduced by the
-// friction ellipse for the longitudinal force fx (clipped to what the tires give); linear
-// tires F_y = -C alpha at the station's share of the axle's stiffness of 25.17
-static double lateral(const art_model* a, int i, double fz, double alpha, double mu,
-                      double speed, double* fx) {
-    const art_wheel* w = &a->wh[i];
-    if (!(fz > 0)) {
-        *fx = 0.0;
-        return 0.0;
-    }
-    if (a->linear) return -w->c_lin * alpha;
-    int right = w->y < 0;
-    ch_tire_input in = {fz / w->n_tires, 0.0, (right ? -alpha : alpha) / mu, 0.0, fabs(speed),
-                        0.0, 0};
-    double f = w->n_tires * mu * ch_tire_eval_fy_pure(w->tire, &in) * (right ? -1.0 : 1.0);
-    double limit = mu * w->mu_x * fz;
-    if (*fx > limit) *fx = limit;
-    if (*fx < -limit) *fx = -limit;
-    double q = *fx / limit, s = 1.0 - q * q;
-    return f * (s > 0 ? sqrt(s) : 0.0);
-}
-
 // the wheel forces at the loads from the roll of each unit (the roll stiffness and damping of
 // each axle and the roll centre's share of its lateral force, G&M 25.8) and the longitudinal
 // transfer; fy_axle carries the axle lateral forces from the pass before (0 at the first)
-static void wheel_forces(const ch_sim_model* m, const double* y, const double* fx_cmd,
-                         double ax, const double* fy_axle, art_eval* e) {
+static void wheel_forces(const ch_sim_model* m, const double* y, double ax,
+                         const double* fy_axle, art_eval* e) {
     const art_model* a = m->impl;
     const art_kin* k = &e->kin;
     const double* w = y + a->nw;
@@ -149,11 +84,13 @@ static void wheel_forces(const ch_sim_model* m, const double* y, const double* f
         double vxw = k->vx[i] * c + k->vy[i] * s, vyw = -k->vx[i] * s + k->vy[i] * c;
         double v_div = fmax(fabs(vxw), ART_LOW_SPEED);
         double alpha = a->lag ? y[a->i_lag + i] : atan(vyw / v_div);
+        double kappa = a->lag ? y[a->i_kap + i]
+                              : (e->omega[i] * wh->radius - vxw) / fmax(fabs(vxw), ART_KAPPA_SPEED);
         e->fz[i] = fz;
         e->alpha[i] = alpha;
-        e->fx[i] = fx_cmd[i];
-        e->fy[i] = lateral(a, i, fz, alpha, e->mu[i], vxw, &e->fx[i]);
-        if (fz > 0) e->fx[i] -= (wh->f0 + wh->k_roll * vxw * vxw) * fz * against(vxw);
+        e->kappa[i] = kappa;
+        e->vxw[i] = vxw;
+        art_tire_forces(a, i, fz, alpha, kappa, e->mu[i], vxw, &e->fx[i], &e->fy[i], &e->mz[i]);
         if (a->lag) e->f[a->i_lag + i] = v_div / wh->sigma * (atan(vyw / v_div) - alpha);
     }
 }
@@ -185,7 +122,9 @@ static void equations(const ch_sim_model* m, const double* y, const ch_sim_contr
         for (int d = 0; d < 2; d++)
             f[d] = e->fx[i] * (c * k->ex[j][d] + s * k->ey[j][d]) +
                    e->fy[i] * (-s * k->ex[j][d] + c * k->ey[j][d]);
-        for (int s2 = 0; s2 < nw; s2++) q[s2] += dot2(f, k->pw[i][s2]);
+        // the force through the contact's partial velocities, the aligning moment through
+        // the unit's yaw
+        for (int s2 = 0; s2 < nw; s2++) q[s2] += dot2(f, k->pw[i][s2]) + e->mz[i] * k->pr[j][s2];
         fext[j][0] += f[0], fext[j][1] += f[1];
     }
     // aerodynamic drag of each unit at its centre of mass along its axis (21.1)
@@ -302,16 +241,17 @@ void art_eval_at(const ch_sim_model* m, const double* y, const ch_sim_controls* 
         double py = pos[j][1] + wh->x * k->ex[j][1] + wh->y * k->ey[j][1];
         e->mu[i] = ch_sim_road_at(m->road, px, py).mu;
     }
-    double fx_cmd[CH_SIM_MAX_WHEELS], fy_axle[CH_SIM_MAX_WHEELS / 2] = {0};
-    longitudinal(a, u, k, e, fx_cmd);
+    double fy_axle[CH_SIM_MAX_WHEELS / 2] = {0};
+    for (int i = 0; i < a->n_wheels; i++) e->omega[i] = y[a->i_om + i];
+    art_wheel_torques(a, u, e->omega, e);
     // two passes: the load transfers need the wheels' forces, the longitudinal one the
     // deceleration the tires give (not the commanded force, which a locking wheel exceeds),
     // the roll centres' share the axles' lateral forces; the first pass at the static loads
-    wheel_forces(m, y, fx_cmd, 0.0, fy_axle, e);
+    wheel_forces(m, y, 0.0, fy_axle, e);
     double sum = 0.0;
     for (int i = 0; i < a->n_wheels; i++) sum += e->fx[i];
     for (int i = 0; i < a->n_wheels; i += 2) fy_axle[i / 2] = e->fy[i] + e->fy[i + 1];
-    wheel_forces(m, y, fx_cmd, sum / a->mass, fy_axle, e);
+    wheel_forces(m, y, sum / a->mass, fy_axle, e);
     double fext[CH_MAX_UNITS][2];
     equations(m, y, u, e, fext);
     hitch_forces(a, y, e, fext);
@@ -321,6 +261,7 @@ void art_eval_at(const ch_sim_model* m, const double* y, const ch_sim_controls* 
     e->f[1] = w[0] * s + w[1] * c;
     for (int i = 2; i < nw; i++) e->f[i] = w[i];
     for (int i = 0; i < nw; i++) e->f[nw + i] = e->wdot[i];
+    art_spin_rates(a, y, e);
     (void)n;
 }
 
@@ -335,7 +276,7 @@ void art_rhs(const ch_sim_model* m, double t, const double* y, const ch_sim_cont
     aux->n_wheels = a->n_wheels;
     for (int i = 0; i < a->n_wheels; i++) {
         aux->fz[i] = e.fz[i];
-        aux->omega[i] = e.kin.vx[i] / a->wh[i].radius;
+        aux->omega[i] = e.omega[i];
     }
     aux->braking = e.braking;
     aux->speed = hypot(y[a->nw], y[a->nw + 1]);

@@ -9,9 +9,8 @@
 /// steering-wheel angle of the articulated model's steady turn (unladen) and the understeer
 /// gradient K with which 25.6 (delta = l/R + K a_y, l the motor unit's wheelbase) gives it;
 /// the linear train's (25.17) at ay = 0. Returns what ch_articulated_from_vehicle,
-/// ch_articulated_steady_state, ch_sim_model_build and ch_sim_equilibrium_turn return (CH_E_INVALID_INPUT where the
-/// turn has no steady state). Nullable: sw,
-/// k, err.
+/// ch_articulated_steady_state and ch_sim_model_build return, and CH_E_INVALID_INPUT where
+/// the search finds no steady turn. Nullable: sw, k, err.
 ch_status sim_train_steady_steer(const ch_vehicle* v, double speed, double ay, double* sw,
                                  double* k, ch_error* err);
 

@@ -181,6 +181,15 @@ static ch_status read_unit(const ch_vehicle* v, const ch_sim_model_opts* o,
                                    ax->suspension_stiffness * t * t / 2 +
                                        or_default(ax->anti_roll_stiffness, 0.0));
         double ratio = or_default(ax->steering_ratio, a->steering_ratio);
+        // the spins need the wheels' inertia: the motor unit's own; a towed unit's, where its
+        // file gives none, assumed as the motor unit's front wheel (with its tire, hub and
+        // brake, of the same class of vehicle; docs/sim.md)
+        double jw = k > 0 && !(ax->wheel_inertia > 0) ? v->units[0].axles[0].wheel_inertia
+                                                       : ax->wheel_inertia;
+        if (!(jw > 0)) {
+            axle_key(key, sizeof key, k > 0 ? 0 : k, k > 0 ? 0 : j, "wheel_inertia");
+            return refuse(v, err, key, "the wheels' spins need their inertia");
+        }
         for (int s = 0; s < 2; s++) {
             art_wheel* w = &a->wh[a->n_wheels];
             char* name = a->wheel_names[a->n_wheels];
@@ -195,11 +204,15 @@ static ch_status read_unit(const ch_vehicle* v, const ch_sim_model_opts* o,
             w->y = (s == 0 ? 0.5 : -0.5) * t;
             w->load = 0.5 * loads[j];
             w->n_tires = ax->twin ? 2.0 : 1.0;
+            w->c_kappa = w->n_tires * lp.longitudinal_stiffness;
             w->c_lin = 0.5 * lin->units[k].axles[j].cornering_stiffness;
             w->mu_x = hx[j].mu_x > 0 ? hx[j].mu_x : 1.0;
             // assumed where the tire gives none: sigma_alpha ~ R_e (as the 14-DOF model)
             w->sigma = lp.relaxation_length > 0 ? lp.relaxation_length : ax->tire.rolling_radius;
             w->radius = ax->tire.rolling_radius;
+            // assumed where the tire gives none: sigma_kappa ~ R_e / 2 (as the 14-DOF model)
+            w->sigma_k = lp.relaxation_length_x > 0 ? lp.relaxation_length_x : 0.5 * w->radius;
+            w->jw = w->n_tires * jw;
             w->steer = k == 0 && ax->steered ? 1.0 / ratio : 0.0;
             w->f0 = or_default(ax->tire.f0, 0.0);
             w->k_roll = or_default(ax->tire.K, 0.0);
@@ -226,18 +239,26 @@ static void name_slots(art_model* a) {
     for (int k = 1; k < n; k++) snprintf(a->names[i++], CH_SIM_NAME_LEN, "art%d_radps", k + 1);
     for (int k = 0; k < n; k++)
         snprintf(a->names[i++], CH_SIM_NAME_LEN, k ? "p%d_radps" : "p_radps", k + 1);
+    a->i_om = i;
+    for (int w = 0; w < a->n_wheels; w++)
+        snprintf(a->names[i++], CH_SIM_NAME_LEN, "omega_%s_radps", a->wheel_names[w]);
     a->i_lag = i;
-    if (a->lag)
+    a->i_kap = i + a->n_wheels;
+    if (a->lag) {
         for (int w = 0; w < a->n_wheels; w++)
             snprintf(a->names[i++], CH_SIM_NAME_LEN, "alpha_%s_rad", a->wheel_names[w]);
+        for (int w = 0; w < a->n_wheels; w++)
+            snprintf(a->names[i++], CH_SIM_NAME_LEN, "kappa_%s", a->wheel_names[w]);
+    }
     for (int j = 0; j < i; j++) {
         ch_sim_slot* s = &a->slots[j];
         s->name = a->names[j];
-        int q = j < a->nw, lag = j >= a->i_lag;
+        int q = j < a->nw, lag = j >= a->i_lag, spin = j >= a->i_om && !lag;
         s->kind = lag ? CH_SIM_SLOT_LAG : q ? CH_SIM_SLOT_POSITION : CH_SIM_SLOT_VELOCITY;
-        int base = lag ? -1 : q ? j : j - a->nw;
+        int base = lag || spin ? -1 : q ? j : j - a->nw;
         int metres = base == 0 || base == 1;
-        s->unit = lag ? "rad" : q ? (metres ? "m" : "rad") : (metres ? "m/s" : "rad/s");
+        s->unit = lag ? (j >= a->i_kap ? "-" : "rad")
+                      : q ? (metres ? "m" : "rad") : (metres ? "m/s" : "rad/s");
     }
 }
 
@@ -283,7 +304,7 @@ ch_status sim_articulated_build(const ch_vehicle* v, const ch_sim_model_opts* o,
     if (st != CH_OK) return st;
     name_slots(a);
     m->dof = a->nw;
-    m->n_states = a->i_lag + (a->lag ? a->n_wheels : 0);
+    m->n_states = a->i_lag + (a->lag ? 2 * a->n_wheels : 0);
     m->slots = a->slots;
     m->n_wheels = a->n_wheels;
     for (int i = 0; i < a->n_wheels; i++) m->wheel_names[i] = a->wheel_names[i];
@@ -303,6 +324,7 @@ const sim_model_ops articulated_ops = {
     .initial = art_initial,
     .position_rates = art_position_rates,
     .lag_rates = art_lag_rates,
+    .lag_coupling = art_lag_coupling,
     .sensors = sim_sensors_planar,
     .free_impl = art_free,
 };

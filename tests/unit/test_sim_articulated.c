@@ -53,6 +53,19 @@ ch_sim_model* sim_art_build(const ch_vehicle* v, int linear, int lag) {
     return m;
 }
 
+void sim_art_run(const ch_sim_model* m, double speed, const ch_sim_controls* u0, double duration,
+                 ch_sim_result* res) {
+    ch_sim_controls u = *u0;
+    double y0[CH_SIM_MAX_STATES];
+    ch_error err;
+    CH_ASSERT_OK(ch_sim_model_initial(m, speed, &u, y0, &err), &err);
+    ch_sim_run_opts ro;
+    ch_sim_run_opts_init(&ro);
+    ro.duration = duration;
+    ro.record_every = 0;
+    CH_ASSERT_OK(ch_sim_run(m, y0, &u, &ro, res, &err), &err);
+}
+
 Test(sim_articulated, refuses_one_unit_naming_units) {
     ch_vehicle* v = ch_test_vehicle("saloon-a", NULL, 0);
     ch_sim_model_opts o;
@@ -72,15 +85,21 @@ Test(sim_articulated, names_and_slots) {
     cr_expect_eq(ch_sim_model_kind_from_name("articulated"), CH_SIM_ARTICULATED);
     ch_vehicle* v = ch_test_vehicle("truck", NULL, 0);
     ch_sim_model* m = sim_art_build(v, 0, 1);
-    // 6 positions, 6 speeds, 10 wheel stations' lagged slips
-    cr_expect_eq(ch_sim_model_states(m), 22);
+    // 6 positions, 6 speeds, 10 wheel spins, 10 wheel stations' lagged slip angles and
+    // longitudinal slips
+    cr_expect_eq(ch_sim_model_states(m), 42);
     cr_expect_eq(ch_sim_model_dof(m), 6);
     cr_expect_eq(ch_sim_model_wheels(m), 10);
     cr_expect_str_eq(ch_sim_model_wheel_name(m, 4), "3L");
     cr_expect_eq(ch_sim_model_slot_index(m, "art2_rad"), 3);
     cr_expect_eq(ch_sim_model_slot_index(m, "art2_radps"), 9);
     cr_expect_eq(ch_sim_model_slot(m, 9)->kind, CH_SIM_SLOT_VELOCITY);
-    cr_expect_eq(ch_sim_model_slot(m, 12)->kind, CH_SIM_SLOT_LAG);
+    cr_expect_eq(ch_sim_model_slot(m, 12)->kind, CH_SIM_SLOT_VELOCITY);
+    cr_expect_str_eq(ch_sim_model_slot(m, 12)->name, "omega_FL_radps");
+    cr_expect_eq(ch_sim_model_slot(m, 22)->kind, CH_SIM_SLOT_LAG);
+    cr_expect_str_eq(ch_sim_model_slot(m, 22)->name, "alpha_FL_rad");
+    cr_expect_str_eq(ch_sim_model_slot(m, 41)->name, "kappa_5R");
+    cr_expect_str_eq(ch_sim_model_slot(m, 41)->unit, "-");
     cr_expect_str_eq(ch_sim_model_slot(m, 5)->name, "phi2_rad");
     cr_expect_float_eq(ch_sim_model_mass(m), 7150.0 + 7000.0, 1e-9);
     ch_sim_model_free(m);
@@ -100,9 +119,16 @@ static double root_error(const char* name, double speed) {
     ch_vehicle* v = sim_art_lossless(name);
     ch_sim_model* m = sim_art_build(v, 1, 0);
     ch_error err;
+    // without losses straight running is the initial state (the wheels rolling at V / R_e, no
+    // force), which the equilibrium search needs not find
     ch_sim_equilibrium eq;
-    CH_ASSERT_OK(ch_sim_equilibrium_straight(m, speed, NULL, &eq, &err), &err);
-    sim_articulated_rigid_roll(m, 1); // after the equilibrium (straight: no roll either way)
+    memset(&eq, 0, sizeof eq);
+    eq.n_states = ch_sim_model_states(m);
+    eq.speed = speed;
+    ch_sim_controls_init(&eq.u);
+    eq.u.steering_wheel_angle = eq.u.longitudinal_force = 0.0;
+    CH_ASSERT_OK(ch_sim_model_initial(m, speed, &eq.u, eq.y, &err), &err);
+    sim_articulated_rigid_roll(m, 1); // straight: no roll either way
     ch_sim_linear lin;
     CH_ASSERT_OK(ch_sim_linearize(m, &eq, &lin, &err), &err);
     ch_linsys_modes* md;

@@ -75,14 +75,7 @@ static void run_const(const ch_sim_model* m, double speed, double swa, double du
     ch_sim_controls_init(&u);
     u.steering_wheel_angle = swa;
     u.gear = 0;
-    double y0[CH_SIM_MAX_STATES];
-    ch_error err;
-    CH_ASSERT_OK(ch_sim_model_initial(m, speed, &u, y0, &err), &err);
-    ch_sim_run_opts ro;
-    ch_sim_run_opts_init(&ro);
-    ro.duration = duration;
-    ro.record_every = 0;
-    CH_ASSERT_OK(ch_sim_run(m, y0, &u, &ro, res, &err), &err);
+    sim_art_run(m, speed, &u, duration, res);
 }
 
 Test(sim_articulated_motion, a_steer_step_is_mirror_symmetric) {
@@ -102,7 +95,13 @@ Test(sim_articulated_motion, a_steer_step_is_mirror_symmetric) {
             // a wheel's lagged slip against its mirror wheel's ("..L_rad" and "..R_rad")
             int km = k;
             size_t len = strlen(nm);
-            if (strncmp(nm, "alpha_", 6) == 0) km = k + (nm[len - 5] == 'L' ? 1 : -1);
+            // and a wheel's spin and longitudinal slip against its mirror's, of the same sign
+            char side = strncmp(nm, "alpha_", 6) == 0   ? nm[len - 5]
+                        : strncmp(nm, "omega_", 6) == 0 ? nm[len - 7]
+                        : strncmp(nm, "kappa_", 6) == 0 ? nm[len - 1]
+                                                         : 0;
+            if (side) km = k + (side == 'L' ? 1 : -1);
+            if (side && nm[0] != 'a') sg = 1.0;
             double l = left.final_state[k], r = right.final_state[km];
             cr_expect_leq(fabs(l - sg * r), 1e-9 * fmax(1.0, fabs(l)), "%s %s: %.17g %.17g",
                           names[i], nm, l, r);
@@ -124,6 +123,13 @@ Test(sim_articulated_motion, straight_running_keeps_the_articulation_at_zero) {
         for (int k = 0; k < ch_sim_model_states(m); k++) {
             const char* nm = ch_sim_model_slot(m, k)->name;
             if (strcmp(nm, "X_m") == 0 || strcmp(nm, "u_mps") == 0) continue;
+            if (strncmp(nm, "omega_", 6) == 0 || strncmp(nm, "kappa_", 6) == 0) {
+                // the longitudinal states: each side's as the other's (left first)
+                if (k % 2) continue;
+                double l = res.final_state[k], r = res.final_state[k + 1];
+                cr_expect_leq(fabs(l - r), 1e-12 * fabs(l), "%s %s: %g %g", names[i], nm, l, r);
+                continue;
+            }
             cr_expect_leq(fabs(res.final_state[k]), 1e-12, "%s %s: %g", names[i], nm,
                           res.final_state[k]);
         }
@@ -169,8 +175,8 @@ Test(sim_articulated_motion, the_hitch_force_balances_the_towed_unit) {
                        e.fy[w] * (-s * k->ex[j][d] + c * k->ey[j][d]);
                 arm[d] = a->wh[w].x * k->ex[j][d] + a->wh[w].y * k->ey[j][d];
             }
-            moment += arm[0] * f[1] - arm[1] * f[0];
-            scale += fabs(arm[0] * f[1] - arm[1] * f[0]);
+            moment += arm[0] * f[1] - arm[1] * f[0] + e.mz[w]; // and the aligning moment
+            scale += fabs(arm[0] * f[1] - arm[1] * f[0]) + fabs(e.mz[w]);
         }
         double arm_h[2] = {a->un[j].d * k->ex[j][0], a->un[j].d * k->ex[j][1]};
         const double* h = e.hitch_force[j];

@@ -9,6 +9,8 @@
 #include "ch_test.h"
 #include "chassis/articulated.h"
 #include "chassis/simulate.h"
+#include "chassis/tire.h"
+#include "sim/art_model.h"
 #include "sim/art_steer.h"
 #include "sim/manoeuvre_internal.h"
 #include "test_sim_articulated.h"
@@ -109,7 +111,8 @@ static ch_vehicle* rigid_steer(const char* name) {
 }
 
 // the angle and the path follower's gradient against 25.17 without losses (a_y = V r_1 delta;
-// K = delta / a_y - l / V^2): exactly at a vanishing a_y, near it at a small one; the mirror
+// K = delta / a_y - l / V^2): exactly at a vanishing a_y (25.17 as it is), near it at a small
+// one (25.17 with the aligning moments); the mirror
 Test(sim_articulated_steer, a_small_turn_is_that_of_25_17) {
     static const char* const names[] = {"truck", "saloon-caravan"};
     for (int i = 0; i < 2; i++) {
@@ -118,14 +121,29 @@ Test(sim_articulated_steer, a_small_turn_is_that_of_25_17) {
         double speed = 20.0, ay = 0.5, sw, k, sw_r;
         ch_articulated am;
         CH_ASSERT_OK(ch_articulated_from_vehicle(v, 0, &am, &err), &err);
+        // the aligning moment of a linear tire, M_z = t_p C alpha = -t_p F_y, is its lateral
+        // force acting t_p (the pneumatic trail) behind the contact: 25.17 with each axle
+        // moved back by its tire's trail at its load has them
+        ch_sim_model* m = sim_art_build(v, 0, 0);
+        const art_model* a = m->impl;
+        for (int w = 0; w < a->n_wheels; w += 2) {
+            ch_tire_linear_props lp;
+            CH_ASSERT_OK(ch_tire_linear_props_at(a->wh[w].tire, a->wh[w].load / a->wh[w].n_tires,
+                                                 0.0, &lp, &err), &err);
+            am.units[a->wh[w].unit].axles[a->wh[w].axle].x -= lp.pneumatic_trail;
+        }
+        ch_sim_model_free(m);
         ch_articulated_steady st;
         CH_ASSERT_OK(ch_articulated_steady_state(&am, speed, &st, &err), &err);
         double tau = sim_vehicle_steering_ratio(v, NULL), l = v->units[0].wheelbase;
         double want = tau * ay / (speed * st.r1);
         // below LINEAR_AY the linear train's own angle and gradient, exactly
+        ch_articulated_steady st0;
+        CH_ASSERT_OK(ch_articulated_from_vehicle(v, 0, &am, &err), &err);
+        CH_ASSERT_OK(ch_articulated_steady_state(&am, speed, &st0, &err), &err);
         CH_ASSERT_OK(sim_train_steady_steer(v, speed, 0.01, &sw, &k, &err), &err);
-        cr_expect_float_eq(sw, tau * 0.01 / (speed * st.r1), 1e-12 * fabs(sw), "%s", names[i]);
-        cr_expect_float_eq(k, 1.0 / (speed * st.r1) - l / (speed * speed), 1e-15, "%s", names[i]);
+        cr_expect_float_eq(sw, tau * 0.01 / (speed * st0.r1), 1e-12 * fabs(sw), "%s", names[i]);
+        cr_expect_float_eq(k, 1.0 / (speed * st0.r1) - l / (speed * speed), 1e-15, "%s", names[i]);
         // above it the non-linear model's: near the linear one at a small a_y (the tires'
         // curvature, the roll and the load transfers make the rest)
         CH_ASSERT_OK(sim_train_steady_steer(v, speed, ay, &sw, &k, &err), &err);
