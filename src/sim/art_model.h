@@ -57,6 +57,8 @@ typedef struct art_unit {
     double h_roll;      // [m] centre of mass above the roll axis
     double height;      // [m] of the centre of mass
     double area_cx;     // S Cx [m^2]
+    double area_cy_b;   // S (Cy),beta [m^2/rad] (the motor unit's; 0 for a towed unit)
+    double area_cmz_b;  // S l_ref (CMz),beta [m^3/rad] (the motor unit's; 0 towed)
     double k_hitch;     // [N m/rad] roll stiffness of the hitch in front (0: a ball, free)
 } art_unit;
 
@@ -127,6 +129,10 @@ void art_tire_forces(const art_model* a, int i, double fz, double alpha, double 
                      double vx, double* fx, double* fy, double* mz);
 /// The wheel spins' (23.4) and the lagged longitudinal slips' rates into e->f (art_wheels.c).
 void art_spin_rates(const art_model* a, const double* y, art_eval* e);
+/// The aerodynamic force on each unit at its centre of mass (earth axes) f[k] and its yaw
+/// moment mz[k] (art_aero.c).
+void art_aero(const art_model* a, const double* y, const ch_sim_controls* u, const art_kin* k,
+              double f[][2], double* mz);
 /// The sign a brake or the rolling resistance takes against the spin omega, held at rest.
 double art_hold(double omega);
 /// The whole evaluation at (y, u). No allocation.

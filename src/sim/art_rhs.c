@@ -10,7 +10,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "chassis/aero.h"
 #include "chassis/sim_road.h"
 #include "chassis/tire.h"
 #include "sim/art_model.h"
@@ -127,20 +126,9 @@ static void equations(const ch_sim_model* m, const double* y, const ch_sim_contr
         for (int s2 = 0; s2 < nw; s2++) q[s2] += dot2(f, k->pw[i][s2]) + e->mz[i] * k->pr[j][s2];
         fext[j][0] += f[0], fext[j][1] += f[1];
     }
-    // aerodynamic drag of each unit at its centre of mass along its axis (21.1)
-    double ws = isfinite(u->wind_speed) ? u->wind_speed : a->wind_speed;
-    double wa = isfinite(u->wind_angle) ? u->wind_angle : a->wind_angle;
-    for (int j = 0; j < n && a->rho > 0; j++) {
-        double vel[2] = {0.0, 0.0}, vr;
-        for (int s = 0; s < nw; s++)
-            for (int c = 0; c < 2; c++) vel[c] += k->pv[j][s][c] * w[s];
-        double vx = dot2(vel, k->ex[j]);
-        ch_aero_relative_wind(vx, ws, wa, &vr, NULL);
-        double drag = 0.5 * a->rho * vr * vr * a->un[j].area_cx * (vx >= 0 ? 1.0 : -1.0);
-        double f[2] = {-drag * k->ex[j][0], -drag * k->ex[j][1]};
-        for (int s = 0; s < nw; s++) q[s] += dot2(f, k->pv[j][s]);
-        fext[j][0] += f[0], fext[j][1] += f[1];
-    }
+    // the aerodynamic forces of each unit at its centre of mass, its yaw moment (21.1)
+    double f_aero[CH_MAX_UNITS][2], mz_aero[CH_MAX_UNITS];
+    art_aero(a, y, u, k, f_aero, mz_aero);
     // inertia of each unit: its centre of mass h_roll above the roll axis, displaced by the
     // roll by -h sin(phi) e_y + h (cos(phi) - 1) e_z (ISO: positive roll lowers the right side)
     for (int j = 0; j < n; j++) {
@@ -167,8 +155,10 @@ static void equations(const ch_sim_model* m, const double* y, const ch_sim_contr
                                   un->jz * k->pr[j][s] * k->pr[j][t];
             q[s] -= un->mass * (pc[s][0] * bc[0] + pc[s][1] * bc[1] + pc[s][2] * bc[2]);
             q[s] -= un->mass * a->gravity * pc[s][2]; // gravity, -m g e_z
+            q[s] += f_aero[j][0] * pc[s][0] + f_aero[j][1] * pc[s][1] + mz_aero[j] * k->pr[j][s];
         }
         mm[ip * nw + ip] += un->jx;
+        fext[j][0] += f_aero[j][0], fext[j][1] += f_aero[j][1];
         // the suspensions' roll stiffness and damping; the fifth wheel's roll coupling to the
         // unit before (a ball hitch: none)
         for (int i = 0; i < a->n_wheels; i += 2)

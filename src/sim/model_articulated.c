@@ -140,6 +140,11 @@ static ch_status read_unit(const ch_vehicle* v, const ch_sim_model_opts* o,
                      : 0.0;
     double area = un->has_aero ? or_default(un->aero.frontal_area, 0.0) : 0.0;
     u->area_cx = area * (un->has_aero ? or_default(un->aero.cx, 0.0) : 0.0);
+    if (k == 0 && un->has_aero) { // the reference length: the wheelbase where none is given
+        u->area_cy_b = area * or_default(un->aero.cy_beta, 0.0);
+        u->area_cmz_b = area * or_default(un->aero.reference_length, un->wheelbase) *
+                        or_default(un->aero.cmz_beta, 0.0);
+    }
     double loads[CH_MAX_AXLES];
     ch_handling_static_loads(v, k, o->laden, 1, loads);
     ch_handling_axle hx[CH_MAX_AXLES];
