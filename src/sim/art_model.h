@@ -17,6 +17,8 @@
 #define ART_LOW_SPEED 0.1                // [m/s] the least speed a slip angle divides by
 #define ART_KAPPA_SPEED 1.0 // [m/s] the least speed a kinematic longitudinal slip divides by
                             // (as the 14-DOF model's V_LOW)
+#define ART_SECANT_ITER 6   // the compliance steer's secant steps at the most, to
+#define ART_SECANT_TOL 1e-12 // [rad] this change
 #define ART_OMEGA_HOLD 1.0  // [rad/s] a brake's or the rolling resistance's torque falls
                             // linearly to 0 below this spin (as the 14-DOF model's)
 #define ART_FIFTH_WHEEL_ROLL 1.0e7 // [N m/rad] assumed where hitch.roll_stiffness is not
@@ -37,6 +39,10 @@ typedef struct art_wheel {
     double jw;          // [kg m^2] spin inertia of the station's wheels (twin: both)
     double radius;      // [m] rolling radius
     double steer;       // [-] road-wheel angle per steering-wheel angle (0: unsteered)
+    double roll_steer;  // [rad/rad] steer per the unit's roll (25.12)
+    double compl_steer; // [rad/N] steer per the axle's lateral force (25.13)
+    double steer_compl; // [rad/(N m)] the steering's compliance to the kingpins' moment
+    double trail;       // [m] caster trail
     double f0, k_roll;  // rolling resistance f0 + K V^2
     double roll_k, roll_c; // [N m/rad], [N m s/rad] the axle's roll stiffness and damping
     double track;       // [m]
@@ -73,6 +79,7 @@ typedef struct art_model {
     int n_motor_wheels; // stations of the motor unit (2 per axle, first)
     double mass, gravity, steering_ratio;
     int linear, lag, rigid_roll;
+    int compliant;      // an axle has compliance steer (with the vehicle's tires only)
     double rho, wind_speed, wind_angle;
     sim_driveline dl;
     sim_brakes br;
@@ -103,6 +110,7 @@ typedef struct art_eval {
     double alpha[CH_SIM_MAX_WHEELS], mu[CH_SIM_MAX_WHEELS], delta[CH_SIM_MAX_WHEELS];
     double kappa[CH_SIM_MAX_WHEELS], omega[CH_SIM_MAX_WHEELS], mz[CH_SIM_MAX_WHEELS];
     double vxw[CH_SIM_MAX_WHEELS]; // [m/s] the contact's speed along the wheel's heading
+    double delta0[CH_SIM_MAX_WHEELS]; // [rad] the steer without the compliances
     double j_drive[CH_SIM_MAX_WHEELS]; // [kg m^2] the driveline's inertia at each station
     double drive_torque[CH_SIM_MAX_WHEELS], brake_torque[CH_SIM_MAX_WHEELS];
     double hitch_force[CH_MAX_UNITS][2]; // [N] on unit k from the unit before it, earth axes

@@ -65,33 +65,90 @@ void art_kinematics(const art_model* a, const double* y, art_kin* k) {
     }
 }
 
+// the forces of station i at load fz and steer delta (its contact's velocity in the wheel's
+// axes, the slip angle and longitudinal slip, kinematic or lagged; the lag's rate)
+static void wheel_at(const art_model* a, const double* y, int i, double fz, double delta,
+                     art_eval* e) {
+    const art_wheel* wh = &a->wh[i];
+    const art_kin* k = &e->kin;
+    double c = cos(delta), s = sin(delta);
+    double vxw = k->vx[i] * c + k->vy[i] * s, vyw = -k->vx[i] * s + k->vy[i] * c;
+    double v_div = fmax(fabs(vxw), ART_LOW_SPEED);
+    double alpha = a->lag ? y[a->i_lag + i] : atan(vyw / v_div);
+    double kappa = a->lag ? y[a->i_kap + i]
+                          : (e->omega[i] * wh->radius - vxw) / fmax(fabs(vxw), ART_KAPPA_SPEED);
+    e->delta[i] = delta;
+    e->fz[i] = fz;
+    e->alpha[i] = alpha;
+    e->kappa[i] = kappa;
+    e->vxw[i] = vxw;
+    art_tire_forces(a, i, fz, alpha, kappa, e->mu[i], vxw, &e->fx[i], &e->fy[i], &e->mz[i]);
+    if (a->lag) e->f[a->i_lag + i] = v_div / wh->sigma * (atan(vyw / v_div) - alpha);
+}
+
+// the compliance steer of each axle from its tires' forces (G&M 25.13, as dt_tires.c): the
+// compliance steer times the axle's lateral force and, steered, the steering's compliance
+// times the kingpins' moment M_z - trail F_y
+static void compliance(const art_model* a, const art_eval* e, double* ds) {
+    for (int l = 0; l < a->n_wheels; l += 2) {
+        const art_wheel* w = &a->wh[l];
+        double f = e->fy[l] + e->fy[l + 1];
+        ds[l / 2] = w->compl_steer * f + w->steer_compl * (e->mz[l] + e->mz[l + 1] - w->trail * f);
+    }
+}
+
+static void wheels_at(const art_model* a, const double* y, const double* fz, const double* ds,
+                      art_eval* e) {
+    for (int i = 0; i < a->n_wheels; i++) wheel_at(a, y, i, fz[i], e->delta0[i] + ds[i / 2], e);
+}
+
 // the wheel forces at the loads from the roll of each unit (the roll stiffness and damping of
 // each axle and the roll centre's share of its lateral force, G&M 25.8) and the longitudinal
-// transfer; fy_axle carries the axle lateral forces from the pass before (0 at the first)
+// transfer; fy_axle carries the axle lateral forces from the pass before (0 at the first).
+// The compliance steer: with the lagged slips (states) the forces first, then the steer they
+// cause, which the lags' rates and the forces' directions take, as the 14-DOF model
+// (dt_tires.c); with kinematic slips its fixed point by the secant method (the loop gain
+// c (M_z,alpha + trail C) is well below 1: two or three steps)
 static void wheel_forces(const ch_sim_model* m, const double* y, double ax,
                          const double* fy_axle, art_eval* e) {
     const art_model* a = m->impl;
-    const art_kin* k = &e->kin;
     const double* w = y + a->nw;
+    double fz[CH_SIM_MAX_WHEELS], ds[CH_SIM_MAX_WHEELS / 2] = {0};
     for (int i = 0; i < a->n_wheels; i++) {
         const art_wheel* wh = &a->wh[i];
         int j = wh->unit;
         double phi = y[art_q_phi(a, j)], p = w[art_q_phi(a, j)];
         double dfz = (wh->roll_k * phi + wh->roll_c * p + fy_axle[i / 2] * wh->h_rc) / wh->track;
-        double fz = wh->load + wh->transfer * ax + (wh->y < 0 ? dfz : -dfz);
-        double c = cos(e->delta[i]), s = sin(e->delta[i]);
-        double vxw = k->vx[i] * c + k->vy[i] * s, vyw = -k->vx[i] * s + k->vy[i] * c;
-        double v_div = fmax(fabs(vxw), ART_LOW_SPEED);
-        double alpha = a->lag ? y[a->i_lag + i] : atan(vyw / v_div);
-        double kappa = a->lag ? y[a->i_kap + i]
-                              : (e->omega[i] * wh->radius - vxw) / fmax(fabs(vxw), ART_KAPPA_SPEED);
-        e->fz[i] = fz;
-        e->alpha[i] = alpha;
-        e->kappa[i] = kappa;
-        e->vxw[i] = vxw;
-        art_tire_forces(a, i, fz, alpha, kappa, e->mu[i], vxw, &e->fx[i], &e->fy[i], &e->mz[i]);
-        if (a->lag) e->f[a->i_lag + i] = v_div / wh->sigma * (atan(vyw / v_div) - alpha);
+        fz[i] = wh->load + wh->transfer * ax + (wh->y < 0 ? dfz : -dfz);
     }
+    wheels_at(a, y, fz, ds, e);
+    if (!a->compliant) return;
+    if (a->lag) {
+        compliance(a, e, ds);
+        double fx[CH_SIM_MAX_WHEELS], fy[CH_SIM_MAX_WHEELS], mz[CH_SIM_MAX_WHEELS];
+        memcpy(fx, e->fx, sizeof fx), memcpy(fy, e->fy, sizeof fy), memcpy(mz, e->mz, sizeof mz);
+        wheels_at(a, y, fz, ds, e); // the forces stay those of the lagged slips
+        memcpy(e->fx, fx, sizeof fx), memcpy(e->fy, fy, sizeof fy), memcpy(e->mz, mz, sizeof mz);
+        return;
+    }
+    // the secant on g(ds) = C(F(ds)) - ds of each axle from ds = 0, to the fixed point
+    int na = a->n_wheels / 2;
+    double d0[CH_SIM_MAX_WHEELS / 2] = {0}, g0[CH_SIM_MAX_WHEELS / 2], c1[CH_SIM_MAX_WHEELS / 2];
+    compliance(a, e, g0);
+    for (int k = 0; k < na; k++) ds[k] = g0[k];
+    for (int it = 0; it < ART_SECANT_ITER; it++) {
+        wheels_at(a, y, fz, ds, e);
+        compliance(a, e, c1);
+        double change = 0.0;
+        for (int k = 0; k < na; k++) {
+            double g1 = c1[k] - ds[k], dg = g1 - g0[k];
+            double next = dg != 0 ? ds[k] - g1 * (ds[k] - d0[k]) / dg : ds[k];
+            d0[k] = ds[k], g0[k] = g1, ds[k] = next;
+            change = fmax(change, fabs(ds[k] - d0[k]));
+        }
+        if (change < ART_SECANT_TOL) break;
+    }
+    wheels_at(a, y, fz, ds, e);
 }
 
 // the earth position of the reference point of each unit (through the hitches)
@@ -226,7 +283,8 @@ void art_eval_at(const ch_sim_model* m, const double* y, const ch_sim_controls* 
     for (int i = 0; i < a->n_wheels; i++) {
         const art_wheel* wh = &a->wh[i];
         int j = wh->unit;
-        e->delta[i] = wh->steer * u->steering_wheel_angle;
+        // the steer, and the roll steer of 25.12 with the unit's roll
+        e->delta0[i] = wh->steer * u->steering_wheel_angle + wh->roll_steer * y[art_q_phi(a, j)];
         double px = pos[j][0] + wh->x * k->ex[j][0] + wh->y * k->ey[j][0];
         double py = pos[j][1] + wh->x * k->ex[j][1] + wh->y * k->ey[j][1];
         e->mu[i] = ch_sim_road_at(m->road, px, py).mu;

@@ -219,6 +219,15 @@ static ch_status read_unit(const ch_vehicle* v, const ch_sim_model_opts* o,
             w->sigma_k = lp.relaxation_length_x > 0 ? lp.relaxation_length_x : 0.5 * w->radius;
             w->jw = w->n_tires * jw;
             w->steer = k == 0 && ax->steered ? 1.0 / ratio : 0.0;
+            // the elasto-kinematic steer (25.12-25.13) of the vehicle's tires; the linear
+            // tires have it in their stiffness (ch_articulated_from_vehicle's 25.13)
+            if (!o->linear_tires) {
+                w->roll_steer = or_default(ax->roll_steer, 0.0);
+                w->compl_steer = or_default(ax->compliance_steer, 0.0);
+                w->steer_compl = ax->steered ? or_default(ax->steering_compliance, 0.0) : 0.0;
+                w->trail = or_default(ax->caster_trail, 0.0);
+                a->compliant |= w->compl_steer != 0 || w->steer_compl != 0;
+            }
             w->f0 = or_default(ax->tire.f0, 0.0);
             w->k_roll = or_default(ax->tire.K, 0.0);
             w->roll_k = or_default(roll_k, 0.0);

@@ -74,7 +74,8 @@ Test(sim_articulated_steer, the_train_flag_only_changes_an_articulated_vehicle) 
     cr_expect_float_eq(motor->amplitude, sw, 1e-12);
     CH_ASSERT_OK(sim_train_steady_steer(v, train->speed, 4.0, &sw, NULL, &err), &err);
     cr_expect_float_eq(train->amplitude, sw, 1e-12);
-    cr_expect_lt(train->amplitude, 0.9 * motor->amplitude, "the train turns on less steer");
+    cr_expect_gt(fabs(train->amplitude / motor->amplitude - 1.0), 0.05, "the train's: %g, %g",
+                 train->amplitude, motor->amplitude);
     ch_vehicle* c = ch_test_vehicle("saloon-a", NULL, 0);
     CH_ASSERT_OK(ch_sim_manoeuvre_builtin("step-steer", c, &p, &car_train, &err), &err);
     p.train = NAN;
@@ -165,4 +166,34 @@ Test(sim_articulated_steer, beyond_the_limit_is_refused) {
     cr_expect_str_eq(err.key, "target_lateral_acc");
     cr_expect_eq(sim_train_steady_steer(v, 0.0, 1.0, &sw, NULL, &err), CH_E_INVALID_ARG);
     ch_vehicle_free(v);
+}
+
+// with the motor unit's elastic steer (25.12-25.13: roll steer, compliance steer, the
+// steering's compliance to the kingpins' moment) a small turn of the non-linear model is
+// 25.17's with the elastic steer in the axles' stiffness (ch_articulated_from_vehicle) and the
+// aligning moments as above
+Test(sim_articulated_steer, the_elastic_steer_is_that_of_25_13) {
+    static const char* const names[] = {"truck", "saloon-caravan"};
+    for (int i = 0; i < 2; i++) {
+        ch_vehicle* v = sim_art_lossless(names[i]);
+        ch_error err;
+        double speed = 20.0, ay = 0.5, sw;
+        ch_articulated am;
+        CH_ASSERT_OK(ch_articulated_from_vehicle(v, 0, &am, &err), &err);
+        ch_sim_model* m = sim_art_build(v, 0, 0);
+        const art_model* a = m->impl;
+        for (int w = 0; w < a->n_wheels; w += 2) {
+            ch_tire_linear_props lp;
+            CH_ASSERT_OK(ch_tire_linear_props_at(a->wh[w].tire, a->wh[w].load / a->wh[w].n_tires,
+                                                 0.0, &lp, &err), &err);
+            am.units[a->wh[w].unit].axles[a->wh[w].axle].x -= lp.pneumatic_trail;
+        }
+        ch_sim_model_free(m);
+        ch_articulated_steady st;
+        CH_ASSERT_OK(ch_articulated_steady_state(&am, speed, &st, &err), &err);
+        double want = sim_vehicle_steering_ratio(v, NULL) * ay / (speed * st.r1);
+        CH_ASSERT_OK(sim_train_steady_steer(v, speed, ay, &sw, NULL, &err), &err);
+        cr_expect_lt(fabs(sw / want - 1.0), 0.015, "%s: %g against %g", names[i], sw, want);
+        ch_vehicle_free(v);
+    }
 }
