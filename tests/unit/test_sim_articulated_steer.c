@@ -89,6 +89,22 @@ Test(sim_articulated_steer, the_train_flag_only_changes_an_articulated_vehicle) 
     ch_vehicle_free(v);
 }
 
+// the aligning moment of a linear tire, M_z = t_p C alpha = -t_p F_y, is its lateral force
+// acting t_p (the pneumatic trail) behind the contact: 25.17 with each axle moved back by its
+// tire's trail at its load has them
+static void with_aligning_moments(const ch_vehicle* v, ch_articulated* am) {
+    ch_sim_model* m = sim_art_build(v, 0, 0);
+    const art_model* a = m->impl;
+    ch_error err;
+    for (int w = 0; w < a->n_wheels; w += 2) {
+        ch_tire_linear_props lp;
+        CH_ASSERT_OK(ch_tire_linear_props_at(a->wh[w].tire, a->wh[w].load / a->wh[w].n_tires,
+                                             0.0, &lp, &err), &err);
+        am->units[a->wh[w].unit].axles[a->wh[w].axle].x -= lp.pneumatic_trail;
+    }
+    ch_sim_model_free(m);
+}
+
 // a vehicle without losses (as sim_art_lossless) nor the motor unit's elastic steer (25.13),
 // which the non-linear tires do not have
 static ch_vehicle* rigid_steer(const char* name) {
@@ -122,18 +138,7 @@ Test(sim_articulated_steer, a_small_turn_is_that_of_25_17) {
         double speed = 20.0, ay = 0.5, sw, k, sw_r;
         ch_articulated am;
         CH_ASSERT_OK(ch_articulated_from_vehicle(v, 0, &am, &err), &err);
-        // the aligning moment of a linear tire, M_z = t_p C alpha = -t_p F_y, is its lateral
-        // force acting t_p (the pneumatic trail) behind the contact: 25.17 with each axle
-        // moved back by its tire's trail at its load has them
-        ch_sim_model* m = sim_art_build(v, 0, 0);
-        const art_model* a = m->impl;
-        for (int w = 0; w < a->n_wheels; w += 2) {
-            ch_tire_linear_props lp;
-            CH_ASSERT_OK(ch_tire_linear_props_at(a->wh[w].tire, a->wh[w].load / a->wh[w].n_tires,
-                                                 0.0, &lp, &err), &err);
-            am.units[a->wh[w].unit].axles[a->wh[w].axle].x -= lp.pneumatic_trail;
-        }
-        ch_sim_model_free(m);
+        with_aligning_moments(v, &am);
         ch_articulated_steady st;
         CH_ASSERT_OK(ch_articulated_steady_state(&am, speed, &st, &err), &err);
         double tau = sim_vehicle_steering_ratio(v, NULL), l = v->units[0].wheelbase;
@@ -180,15 +185,7 @@ Test(sim_articulated_steer, the_elastic_steer_is_that_of_25_13) {
         double speed = 20.0, ay = 0.5, sw;
         ch_articulated am;
         CH_ASSERT_OK(ch_articulated_from_vehicle(v, 0, &am, &err), &err);
-        ch_sim_model* m = sim_art_build(v, 0, 0);
-        const art_model* a = m->impl;
-        for (int w = 0; w < a->n_wheels; w += 2) {
-            ch_tire_linear_props lp;
-            CH_ASSERT_OK(ch_tire_linear_props_at(a->wh[w].tire, a->wh[w].load / a->wh[w].n_tires,
-                                                 0.0, &lp, &err), &err);
-            am.units[a->wh[w].unit].axles[a->wh[w].axle].x -= lp.pneumatic_trail;
-        }
-        ch_sim_model_free(m);
+        with_aligning_moments(v, &am);
         ch_articulated_steady st;
         CH_ASSERT_OK(ch_articulated_steady_state(&am, speed, &st, &err), &err);
         double want = sim_vehicle_steering_ratio(v, NULL) * ay / (speed * st.r1);
