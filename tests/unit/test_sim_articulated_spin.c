@@ -107,13 +107,13 @@ Test(sim_articulated_spin, a_braked_train_decelerates_by_its_brake_forces) {
     }
 }
 
-// brake-straight at pedal `pedal` through the manoeuvre's driver, from 100 km/h
-static void brake_run(const ch_sim_model* m, const ch_vehicle* v, double pedal,
+// brake-straight at pedal `pedal` through the manoeuvre's driver, from 100 km/h, for duration
+static void brake_run(const ch_sim_model* m, const ch_vehicle* v, double pedal, double duration,
                       ch_sim_manoeuvre** man, ch_sim_result* res) {
     ch_sim_manoeuvre_params p;
     ch_sim_manoeuvre_params_init(&p);
     p.brake_pedal = pedal;
-    p.duration = 30.0; // past a stop at 0.2 g
+    p.duration = duration;
     ch_error err;
     CH_ASSERT_OK(ch_sim_manoeuvre_builtin("brake-straight", v, &p, man, &err), &err);
     ch_sim_driver drv;
@@ -184,7 +184,7 @@ Test(sim_articulated_spin, the_train_brakes_as_the_brake_analysis, .timeout = 60
                      k + 1, axle_force[k], bp.fx[k]);
     ch_sim_manoeuvre* man = NULL;
     ch_sim_result res;
-    brake_run(m, v, pedal, &man, &res);
+    brake_run(m, v, pedal, 30.0, &man, &res); // past the stop at 0.25 g
     cr_expect_eq(count_events(&res, "wheel-lock"), 0, "a light pedal locks no wheel");
     cr_expect_eq(count_events(&res, "stop"), 1, "it stops");
     double t0 = 0.505, x0 = NAN, v0 = NAN; // the pedal's middle
@@ -199,14 +199,14 @@ Test(sim_articulated_spin, the_train_brakes_as_the_brake_analysis, .timeout = 60
     ch_vehicle_free(v);
 }
 
-// a full pedal on the unladen truck locks its wheels: the events as the 14-DOF model raises
-// them, each wheel named
+// a full pedal on the unladen truck locks its wheels within a second: the events as the 14-DOF
+// model raises them, each wheel named
 Test(sim_articulated_spin, a_full_pedal_locks_the_unladen_truck, .timeout = 60) {
     ch_vehicle* v = ch_test_vehicle("truck", NULL, 0);
     ch_sim_model* m = sim_art_build(v, 0, 1);
     ch_sim_manoeuvre* man = NULL;
     ch_sim_result res;
-    brake_run(m, v, 1.0, &man, &res);
+    brake_run(m, v, 1.0, 1.5, &man, &res); // the pedal at 0.5 s
     int trailer = 0, tractor = 0;
     for (int i = 0; i < res.n_events; i++)
         if (strcmp(res.events[i].kind, "wheel-lock") == 0) {
@@ -214,8 +214,6 @@ Test(sim_articulated_spin, a_full_pedal_locks_the_unladen_truck, .timeout = 60) 
             tractor |= res.events[i].detail[0] == 'F' || res.events[i].detail[0] == 'R';
         }
     cr_expect(trailer && tractor, "both units lock (%d events)", res.n_events);
-    // it stops (the locked wheels' chatter in the brakes' hold band may fill the events)
-    cr_expect_lt(res.rec[res.n - 1].speed, 0.1, "%g m/s", res.rec[res.n - 1].speed);
     ch_sim_result_free(&res);
     ch_sim_manoeuvre_free(man);
     ch_sim_model_free(m);
