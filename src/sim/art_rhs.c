@@ -10,19 +10,11 @@
 #include <math.h>
 #include <string.h>
 
-#include "chassis/aero.h"
 #include "chassis/sim_road.h"
 #include "chassis/tire.h"
 #include "sim/art_model.h"
 
 static double dot2(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1]; }
-
-// a ramp through zero below the low-speed limit (as the single-track model), so that brakes
-// and rolling resistance hold a vehicle at rest instead of driving it backwards
-static double against(double speed) {
-    double s = speed / ART_LOW_SPEED;
-    return s > 1 ? 1 : s < -1 ? -1 : s;
-}
 
 void art_kinematics(const art_model* a, const double* y, art_kin* k) {
     int n = a->n_units, nw = a->nw;
@@ -73,89 +65,90 @@ void art_kinematics(const art_model* a, const double* y, art_kin* k) {
     }
 }
 
-// the longitudinal force of each station in its wheel's axes [N] (G&M 23.1-23.4, 24.1): the
-// commanded force by the drive or the brake shares, or the driveline's torque at the throttle
-// on the motor unit's driven wheels and the brakes' at the pedal on every wheel
-static void longitudinal(const art_model* a, const ch_sim_controls* u, const art_kin* k,
-                         art_eval* e, double* fx) {
-    int n = a->n_wheels;
-    e->engine_speed = e->master_pressure = 0.0;
-    memset(e->drive_torque, 0, sizeof e->drive_torque);
-    memset(e->brake_torque, 0, sizeof e->brake_torque);
-    if (isfinite(u->longitudinal_force)) {
-        double f = u->longitudinal_force;
-        for (int i = 0; i < n; i++) {
-            fx[i] = f * (f >= 0 ? a->wh[i].drive_share : a->wh[i].brake_share);
-            if (f >= 0) e->drive_torque[i] = fx[i] * a->wh[i].radius;
-            else e->brake_torque[i] = -fx[i] * a->wh[i].radius;
-        }
-        e->braking = f < 0;
-        return;
-    }
-    double omega[CH_SIM_MAX_WHEELS], pressure[CH_SIM_MAX_WHEELS], tb[CH_SIM_MAX_WHEELS];
-    for (int i = 0; i < n; i++) omega[i] = k->vx[i] / a->wh[i].radius;
-    sim_driveline_torques(&a->dl, u->throttle, u->gear, omega, e->drive_torque, &e->engine_speed);
-    double p = u->brake_pedal < 0 ? 0 : u->brake_pedal > 1 ? 1 : u->brake_pedal;
-    if (a->has_brakes) sim_brakes_torques(&a->br, p, tb, pressure, &e->master_pressure);
-    for (int i = 0; i < n; i++) {
-        if (i >= a->n_motor_wheels || !a->has_brakes) tb[i] = p * a->wh[i].brake_full;
-        e->drive_torque[i] += u->drive_torque[i];
-        e->brake_torque[i] = tb[i] + (u->brake_torque[i] > 0 ? u->brake_torque[i] : 0.0);
-        fx[i] = (e->drive_torque[i] - e->brake_torque[i] * against(k->vx[i])) / a->wh[i].radius;
-        e->braking |= e->brake_torque[i] > 0;
+// the forces of station i at load fz and steer delta (its contact's velocity in the wheel's
+// axes, the slip angle and longitudinal slip, kinematic or lagged; the lag's rate)
+static void wheel_at(const art_model* a, const double* y, int i, double fz, double delta,
+                     art_eval* e) {
+    const art_wheel* wh = &a->wh[i];
+    const art_kin* k = &e->kin;
+    double c = cos(delta), s = sin(delta);
+    double vxw = k->vx[i] * c + k->vy[i] * s, vyw = -k->vx[i] * s + k->vy[i] * c;
+    double v_div = fmax(fabs(vxw), ART_LOW_SPEED);
+    double alpha = a->lag ? y[a->i_lag + i] : atan(vyw / v_div);
+    double kappa = a->lag ? y[a->i_kap + i]
+                          : (e->omega[i] * wh->radius - vxw) / fmax(fabs(vxw), ART_KAPPA_SPEED);
+    e->delta[i] = delta;
+    e->fz[i] = fz;
+    e->alpha[i] = alpha;
+    e->kappa[i] = kappa;
+    e->vxw[i] = vxw;
+    art_tire_forces(a, i, fz, alpha, kappa, e->mu[i], vxw, &e->fx[i], &e->fy[i], &e->mz[i]);
+    if (a->lag) e->f[a->i_lag + i] = v_div / wh->sigma * (atan(vyw / v_div) - alpha);
+}
+
+// the compliance steer of each axle from its tires' forces (G&M 25.13, as dt_tires.c): the
+// compliance steer times the axle's lateral force and, steered, the steering's compliance
+// times the kingpins' moment M_z - trail F_y
+static void compliance(const art_model* a, const art_eval* e, double* ds) {
+    for (int l = 0; l < a->n_wheels; l += 2) {
+        const art_wheel* w = &a->wh[l];
+        double f = e->fy[l] + e->fy[l + 1];
+        ds[l / 2] = w->compl_steer * f + w->steer_compl * (e->mz[l] + e->mz[l + 1] - w->trail * f);
     }
 }
 
-// the lateral force of station i [N] at its load, slip angle and road friction, in its wheel's
-// axes: the tire's pure lateral force (a right wheel mirrored, Fy_R(alpha) = -Fy(-alpha), as
-// src/handling does), twin tires two at half the load, the road's friction by Pacejka's
-// similarity method (F(alpha; mu) = mu F(alpha / mu), Pacejka 2012 ch. 4), reduced by the
-// friction ellipse for the longitudinal force fx (clipped to what the tires give); linear
-// tires F_y = -C alpha at the station's share of the axle's stiffness of 25.17
-static double lateral(const art_model* a, int i, double fz, double alpha, double mu,
-                      double speed, double* fx) {
-    const art_wheel* w = &a->wh[i];
-    if (!(fz > 0)) {
-        *fx = 0.0;
-        return 0.0;
-    }
-    if (a->linear) return -w->c_lin * alpha;
-    int right = w->y < 0;
-    ch_tire_input in = {fz / w->n_tires, 0.0, (right ? -alpha : alpha) / mu, 0.0, fabs(speed),
-                        0.0, 0};
-    double f = w->n_tires * mu * ch_tire_eval_fy_pure(w->tire, &in) * (right ? -1.0 : 1.0);
-    double limit = mu * w->mu_x * fz;
-    if (*fx > limit) *fx = limit;
-    if (*fx < -limit) *fx = -limit;
-    double q = *fx / limit, s = 1.0 - q * q;
-    return f * (s > 0 ? sqrt(s) : 0.0);
+static void wheels_at(const art_model* a, const double* y, const double* fz, const double* ds,
+                      art_eval* e) {
+    for (int i = 0; i < a->n_wheels; i++) wheel_at(a, y, i, fz[i], e->delta0[i] + ds[i / 2], e);
 }
 
 // the wheel forces at the loads from the roll of each unit (the roll stiffness and damping of
 // each axle and the roll centre's share of its lateral force, G&M 25.8) and the longitudinal
-// transfer; fy_axle carries the axle lateral forces from the pass before (0 at the first)
-static void wheel_forces(const ch_sim_model* m, const double* y, const double* fx_cmd,
-                         double ax, const double* fy_axle, art_eval* e) {
+// transfer; fy_axle carries the axle lateral forces from the pass before (0 at the first).
+// The compliance steer: with the lagged slips (states) the forces first, then the steer they
+// cause, which the lags' rates and the forces' directions take, as the 14-DOF model
+// (dt_tires.c); with kinematic slips its fixed point by the secant method (the loop gain
+// c (M_z,alpha + trail C) is well below 1: two or three steps)
+static void wheel_forces(const ch_sim_model* m, const double* y, double ax,
+                         const double* fy_axle, art_eval* e) {
     const art_model* a = m->impl;
-    const art_kin* k = &e->kin;
     const double* w = y + a->nw;
+    double fz[CH_SIM_MAX_WHEELS], ds[CH_SIM_MAX_WHEELS / 2] = {0};
     for (int i = 0; i < a->n_wheels; i++) {
         const art_wheel* wh = &a->wh[i];
         int j = wh->unit;
         double phi = y[art_q_phi(a, j)], p = w[art_q_phi(a, j)];
         double dfz = (wh->roll_k * phi + wh->roll_c * p + fy_axle[i / 2] * wh->h_rc) / wh->track;
-        double fz = wh->load + wh->transfer * ax + (wh->y < 0 ? dfz : -dfz);
-        double c = cos(e->delta[i]), s = sin(e->delta[i]);
-        double vxw = k->vx[i] * c + k->vy[i] * s, vyw = -k->vx[i] * s + k->vy[i] * c;
-        double v_div = fmax(fabs(vxw), ART_LOW_SPEED);
-        double alpha = a->lag ? y[a->i_lag + i] : atan(vyw / v_div);
-        e->fz[i] = fz;
-        e->alpha[i] = alpha;
-        e->fx[i] = fx_cmd[i];
-        e->fy[i] = lateral(a, i, fz, alpha, e->mu[i], vxw, &e->fx[i]);
-        if (fz > 0) e->fx[i] -= (wh->f0 + wh->k_roll * vxw * vxw) * fz * against(vxw);
-        if (a->lag) e->f[a->i_lag + i] = v_div / wh->sigma * (atan(vyw / v_div) - alpha);
+        fz[i] = wh->load + wh->transfer * ax + (wh->y < 0 ? dfz : -dfz);
     }
+    wheels_at(a, y, fz, ds, e);
+    if (!a->compliant) return;
+    if (a->lag) {
+        compliance(a, e, ds);
+        double fx[CH_SIM_MAX_WHEELS], fy[CH_SIM_MAX_WHEELS], mz[CH_SIM_MAX_WHEELS];
+        memcpy(fx, e->fx, sizeof fx), memcpy(fy, e->fy, sizeof fy), memcpy(mz, e->mz, sizeof mz);
+        wheels_at(a, y, fz, ds, e); // the forces stay those of the lagged slips
+        memcpy(e->fx, fx, sizeof fx), memcpy(e->fy, fy, sizeof fy), memcpy(e->mz, mz, sizeof mz);
+        return;
+    }
+    // the secant on g(ds) = C(F(ds)) - ds of each axle from ds = 0, to the fixed point
+    int na = a->n_wheels / 2;
+    double d0[CH_SIM_MAX_WHEELS / 2] = {0}, g0[CH_SIM_MAX_WHEELS / 2], c1[CH_SIM_MAX_WHEELS / 2];
+    compliance(a, e, g0);
+    for (int k = 0; k < na; k++) ds[k] = g0[k];
+    for (int it = 0; it < ART_SECANT_ITER; it++) {
+        wheels_at(a, y, fz, ds, e);
+        compliance(a, e, c1);
+        double change = 0.0;
+        for (int k = 0; k < na; k++) {
+            double g1 = c1[k] - ds[k], dg = g1 - g0[k];
+            double next = dg != 0 ? ds[k] - g1 * (ds[k] - d0[k]) / dg : ds[k];
+            d0[k] = ds[k], g0[k] = g1, ds[k] = next;
+            change = fmax(change, fabs(ds[k] - d0[k]));
+        }
+        if (change < ART_SECANT_TOL) break;
+    }
+    wheels_at(a, y, fz, ds, e);
 }
 
 // the earth position of the reference point of each unit (through the hitches)
@@ -185,23 +178,14 @@ static void equations(const ch_sim_model* m, const double* y, const ch_sim_contr
         for (int d = 0; d < 2; d++)
             f[d] = e->fx[i] * (c * k->ex[j][d] + s * k->ey[j][d]) +
                    e->fy[i] * (-s * k->ex[j][d] + c * k->ey[j][d]);
-        for (int s2 = 0; s2 < nw; s2++) q[s2] += dot2(f, k->pw[i][s2]);
+        // the force through the contact's partial velocities, the aligning moment through
+        // the unit's yaw
+        for (int s2 = 0; s2 < nw; s2++) q[s2] += dot2(f, k->pw[i][s2]) + e->mz[i] * k->pr[j][s2];
         fext[j][0] += f[0], fext[j][1] += f[1];
     }
-    // aerodynamic drag of each unit at its centre of mass along its axis (21.1)
-    double ws = isfinite(u->wind_speed) ? u->wind_speed : a->wind_speed;
-    double wa = isfinite(u->wind_angle) ? u->wind_angle : a->wind_angle;
-    for (int j = 0; j < n && a->rho > 0; j++) {
-        double vel[2] = {0.0, 0.0}, vr;
-        for (int s = 0; s < nw; s++)
-            for (int c = 0; c < 2; c++) vel[c] += k->pv[j][s][c] * w[s];
-        double vx = dot2(vel, k->ex[j]);
-        ch_aero_relative_wind(vx, ws, wa, &vr, NULL);
-        double drag = 0.5 * a->rho * vr * vr * a->un[j].area_cx * (vx >= 0 ? 1.0 : -1.0);
-        double f[2] = {-drag * k->ex[j][0], -drag * k->ex[j][1]};
-        for (int s = 0; s < nw; s++) q[s] += dot2(f, k->pv[j][s]);
-        fext[j][0] += f[0], fext[j][1] += f[1];
-    }
+    // the aerodynamic forces of each unit at its centre of mass, its yaw moment (21.1)
+    double f_aero[CH_MAX_UNITS][2], mz_aero[CH_MAX_UNITS];
+    art_aero(a, y, u, k, f_aero, mz_aero);
     // inertia of each unit: its centre of mass h_roll above the roll axis, displaced by the
     // roll by -h sin(phi) e_y + h (cos(phi) - 1) e_z (ISO: positive roll lowers the right side)
     for (int j = 0; j < n; j++) {
@@ -228,8 +212,10 @@ static void equations(const ch_sim_model* m, const double* y, const ch_sim_contr
                                   un->jz * k->pr[j][s] * k->pr[j][t];
             q[s] -= un->mass * (pc[s][0] * bc[0] + pc[s][1] * bc[1] + pc[s][2] * bc[2]);
             q[s] -= un->mass * a->gravity * pc[s][2]; // gravity, -m g e_z
+            q[s] += f_aero[j][0] * pc[s][0] + f_aero[j][1] * pc[s][1] + mz_aero[j] * k->pr[j][s];
         }
         mm[ip * nw + ip] += un->jx;
+        fext[j][0] += f_aero[j][0], fext[j][1] += f_aero[j][1];
         // the suspensions' roll stiffness and damping; the fifth wheel's roll coupling to the
         // unit before (a ball hitch: none)
         for (int i = 0; i < a->n_wheels; i += 2)
@@ -297,21 +283,23 @@ void art_eval_at(const ch_sim_model* m, const double* y, const ch_sim_controls* 
     for (int i = 0; i < a->n_wheels; i++) {
         const art_wheel* wh = &a->wh[i];
         int j = wh->unit;
-        e->delta[i] = wh->steer * u->steering_wheel_angle;
+        // the steer, and the roll steer of 25.12 with the unit's roll
+        e->delta0[i] = wh->steer * u->steering_wheel_angle + wh->roll_steer * y[art_q_phi(a, j)];
         double px = pos[j][0] + wh->x * k->ex[j][0] + wh->y * k->ey[j][0];
         double py = pos[j][1] + wh->x * k->ex[j][1] + wh->y * k->ey[j][1];
         e->mu[i] = ch_sim_road_at(m->road, px, py).mu;
     }
-    double fx_cmd[CH_SIM_MAX_WHEELS], fy_axle[CH_SIM_MAX_WHEELS / 2] = {0};
-    longitudinal(a, u, k, e, fx_cmd);
+    double fy_axle[CH_SIM_MAX_WHEELS / 2] = {0};
+    for (int i = 0; i < a->n_wheels; i++) e->omega[i] = y[a->i_om + i];
+    art_wheel_torques(a, u, e->omega, e);
     // two passes: the load transfers need the wheels' forces, the longitudinal one the
     // deceleration the tires give (not the commanded force, which a locking wheel exceeds),
     // the roll centres' share the axles' lateral forces; the first pass at the static loads
-    wheel_forces(m, y, fx_cmd, 0.0, fy_axle, e);
+    wheel_forces(m, y, 0.0, fy_axle, e);
     double sum = 0.0;
     for (int i = 0; i < a->n_wheels; i++) sum += e->fx[i];
     for (int i = 0; i < a->n_wheels; i += 2) fy_axle[i / 2] = e->fy[i] + e->fy[i + 1];
-    wheel_forces(m, y, fx_cmd, sum / a->mass, fy_axle, e);
+    wheel_forces(m, y, sum / a->mass, fy_axle, e);
     double fext[CH_MAX_UNITS][2];
     equations(m, y, u, e, fext);
     hitch_forces(a, y, e, fext);
@@ -321,6 +309,7 @@ void art_eval_at(const ch_sim_model* m, const double* y, const ch_sim_controls* 
     e->f[1] = w[0] * s + w[1] * c;
     for (int i = 2; i < nw; i++) e->f[i] = w[i];
     for (int i = 0; i < nw; i++) e->f[nw + i] = e->wdot[i];
+    art_spin_rates(a, y, e);
     (void)n;
 }
 
@@ -335,7 +324,7 @@ void art_rhs(const ch_sim_model* m, double t, const double* y, const ch_sim_cont
     aux->n_wheels = a->n_wheels;
     for (int i = 0; i < a->n_wheels; i++) {
         aux->fz[i] = e.fz[i];
-        aux->omega[i] = e.kin.vx[i] / a->wh[i].radius;
+        aux->omega[i] = e.omega[i];
     }
     aux->braking = e.braking;
     aux->speed = hypot(y[a->nw], y[a->nw + 1]);
