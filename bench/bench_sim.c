@@ -21,6 +21,14 @@ static int step_driver(void* user, const ch_sim_motion* mo, ch_sim_controls* u) 
     return 0;
 }
 
+// a 0.5 Hz sine of the steering wheel from 1 s: the steer changes at every instant, so that no
+// evaluation finds its Ackermann angles kept from the one before (dt_tires.c)
+static int sine_driver(void* user, const ch_sim_motion* mo, ch_sim_controls* u) {
+    (void)user;
+    u->steering_wheel_angle = mo->t < 1.0 ? 0.0 : 0.5 * sin(M_PI * (mo->t - 1.0));
+    return 0;
+}
+
 static ch_sim_model* build(const ch_vehicle* v) {
     ch_sim_model_opts o;
     ch_sim_model_opts_init(&o);
@@ -34,8 +42,9 @@ static ch_sim_model* build(const ch_vehicle* v) {
     return m;
 }
 
-// one 10 s run at 1 ms; returns its CPU time [s]
-static double run10(const ch_sim_model* m, int record_every, double* yaw) {
+// one 10 s run at 1 ms under the driver; returns its CPU time [s]
+static double run10_with(const ch_sim_model* m, int record_every, ch_sim_driver_fn driver,
+                         double* yaw) {
     ch_sim_controls u;
     ch_sim_controls_init(&u);
     u.gear = 4;
@@ -47,7 +56,7 @@ static double run10(const ch_sim_model* m, int record_every, double* yaw) {
     o.dt = 1e-3;
     o.duration = 10;
     o.record_every = record_every;
-    o.driver = step_driver;
+    o.driver = driver;
     ch_sim_result r;
     double t0 = bench_cpu_now();
     ch_status st = ch_sim_run(m, y, &u, &o, &r, NULL);
@@ -56,6 +65,10 @@ static double run10(const ch_sim_model* m, int record_every, double* yaw) {
     *yaw = r.final_state[11];
     ch_sim_result_free(&r);
     return t;
+}
+
+static double run10(const ch_sim_model* m, int record_every, double* yaw) {
+    return run10_with(m, record_every, step_driver, yaw);
 }
 
 static int cmp(const void* a, const void* b) {
@@ -118,6 +131,10 @@ int main(int argc, char** argv) {
     qsort(t, RUNS, sizeof *t, cmp);
     printf("10 s at 1 ms, recording every step: %.2f ms (median %.2f)\n", t[0] * 1e3,
            t[RUNS / 2] * 1e3);
+    for (int i = 0; i < RUNS; i++) t[i] = run10_with(m, 0, sine_driver, &yaw);
+    qsort(t, RUNS, sizeof *t, cmp);
+    printf("10 s at 1 ms, a sine steer (the steer new at every instant): %.2f ms (median %.2f)\n",
+           t[0] * 1e3, t[RUNS / 2] * 1e3);
 
     // a batch of 64 different vehicles, each built and run 10 s, on this core: the sum of
     // each vehicle's best of 3 (build and run)

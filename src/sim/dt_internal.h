@@ -150,6 +150,7 @@ void dt_wheel_angles(const dt_model* d, const double* y, const ch_sim_controls* 
 void dt_tire_forces(const dt_model* d, dt_eval* e);
 void dt_kinematic_slips(const dt_model* d, const double* y, dt_eval* e);
 void dt_tires_solve(const dt_model* d, const double* y, const ch_sim_controls* u, dt_eval* e);
+void dt_ackermann_fast(const dt_model* d, int k, double delta0, double* left, double* right);
 // dt_aero.c
 void dt_aero(const dt_model* d, const double* y, const ch_sim_controls* u, double f[3],
              double mom[3]);

@@ -21,8 +21,84 @@
 #include <math.h>
 
 #include "sim/dt_internal.h"
+#include "tire/mf_vmath.h"
 
 #define V_LOW 1.0 // [m/s] speed below which the slips' denominator is held
+
+// The Ackermann angles of axle k: the trapezoid of dt_geometry.c (arms of length r at angle g
+// behind the kingpins (0, +-h), a tie rod of the length it has straight ahead, rod = 2 h -
+// 2 r sin g), the command delta_0 the mean of the two wheels' angles. dt_ackermann_angles
+// solves it by Newton's method on the closed-form outer angle (two circles' intersection and
+// its arctangent, the slope by a difference: a dozen arctangents, square roots, sines). Here
+// the mean m = |delta_0| is built in: inner a = m + u, outer b = m - u, and the half toe-out u
+// is the root of the rod's length between the tips P = (-r cos(g + a), h - r sin(g + a)) and
+// Q = (-r cos(g - b), -h + r sin(g - b)), written by sum-to-product without cancellation:
+//   P - Q = (dx, rod + e), dx = 2 r sin(g + u) sin m,
+//   e = 2 r (sin g - sin(g + u) cos m) = 2 r (2 sin(g + u) sin^2(m/2) - 2 cos(g + u/2) sin(u/2)),
+//   H(u) = |P - Q|^2 - rod^2 = dx^2 + e (2 rod + e) = 0,
+// by Newton's method with the exact slope from the second-order guess u = c2 m^2 / 2 (that of
+// dt_ackermann_angles): two or three iterations of one sine-and-cosine call. The same root as
+// dt_ackermann_angles to rounding (a test).
+void dt_ackermann_fast(const dt_model* d, int k, double delta0, double* left, double* right) {
+    const dt_susp* s = &d->susp;
+    if (!s->trapezoid[k] || delta0 == 0.0) {
+        *left = *right = delta0;
+        return;
+    }
+    double h = 0.5 * d->track[k], r = s->arm_length[k], g = s->arm_angle[k];
+    double m = fabs(delta0);
+    double c0[2] = {g, 0.5 * m}, s0[2], k0[2];
+    ch_vm_sincos(2, c0, s0, k0);
+    double sg = s0[0], cg = k0[0], shm = s0[1];
+    double sm = 2 * shm * k0[1], cm = 1 - 2 * shm * shm; // sin m, cos m
+    double rod = 2 * h - 2 * r * sg;
+    double u = 0.5 * s->ack_c2[k] * m * m;
+    for (int it = 0; it < 10; it++) {
+        double ang[2] = {g + u, 0.5 * u}, sn[2], cs[2];
+        ch_vm_sincos(2, ang, sn, cs);
+        double sgu = sn[0], cgu = cs[0], shu = sn[1], chu = cs[1];
+        double cgh = cg * chu - sg * shu; // cos(g + u/2)
+        double dx = 2 * r * sgu * sm;
+        double e = 2 * r * (2 * sgu * shm * shm - 2 * cgh * shu);
+        double hv = dx * dx + e * (2 * rod + e);
+        // dH/du = 2 dx dx' + e' (2 rod + 2 e): dx' = 2 r cos(g + u) sin m, e' = -2 r cos(g + u) cos m
+        double dh = 2 * dx * (2 * r * cgu * sm) + (-2 * r * cgu * cm) * (2 * rod + 2 * e);
+        double step = hv / dh;
+        u -= step;
+        if (!(fabs(step) > 1e-16 * m)) break; // converged (or not finite)
+    }
+    double inner = m + u, outer = m - u;
+    // a left turn steers the left wheel inside; a right turn is its mirror
+    if (delta0 > 0) *left = inner, *right = outer;
+    else *left = -outer, *right = -inner;
+}
+
+// The command is held over a step and often for many: the last answer per axle is kept for
+// this thread with every input it was computed from, and given again for the same inputs (a
+// pure function's memo: the same bits; NaN never matches).
+typedef struct ack_memo {
+    double delta0, length, angle, c2, track; // the inputs dt_ackermann_fast reads
+    double left, right;
+    int trapezoid;
+} ack_memo;
+
+static void ackermann(const dt_model* d, int k, double delta0, double* left, double* right) {
+    static _Thread_local ack_memo memo[CH_MAX_AXLES];
+    const dt_susp* s = &d->susp;
+    if (!s->trapezoid[k] || delta0 == 0.0) { // parallel steer: no work to keep
+        *left = *right = delta0;
+        return;
+    }
+    ack_memo* c = &memo[k];
+    if (c->trapezoid && c->delta0 == delta0 && c->length == s->arm_length[k] &&
+        c->angle == s->arm_angle[k] && c->c2 == s->ack_c2[k] && c->track == d->track[k]) {
+        *left = c->left, *right = c->right;
+        return;
+    }
+    dt_ackermann_fast(d, k, delta0, left, right);
+    *c = (ack_memo){delta0, s->arm_length[k], s->arm_angle[k], s->ack_c2[k], d->track[k],
+                    *left, *right, 1};
+}
 
 // the steer and inclination of each wheel without the compliances: roll steer and roll
 // camber follow the suspension's roll (d_r - d_l) / t of the axle under the body; the wheels
@@ -34,7 +110,7 @@ void dt_wheel_angles(const dt_model* d, const double* y, const ch_sim_controls* 
         double phi_s = (e->defl[r] - e->defl[l]) / t;
         double phi_a = (y[d->iz + l] - y[d->iz + r]) / t;
         double steer[2]; // Ackermann (dt_geometry.c)
-        dt_ackermann_angles(d, k, d->steer_gain[l] * u->steering_wheel_angle, &steer[0], &steer[1]);
+        ackermann(d, k, d->steer_gain[l] * u->steering_wheel_angle, &steer[0], &steer[1]);
         for (int i = l; i <= r; i++) {
             e->delta[i] = steer[i - l] - d->side[i] * d->toe[i] + d->roll_steer[i] * phi_s;
             e->gamma[i] = -d->side[i] * d->camber[i] + d->roll_camber[i] * phi_s + phi_a;
@@ -42,19 +118,21 @@ void dt_wheel_angles(const dt_model* d, const double* y, const ch_sim_controls* 
     }
 }
 
-// the cosine and sine of each wheel's steer without the compliances (once per evaluation)
+// the cosine and sine of each wheel's steer without the compliances (once per evaluation, in
+// one call of the tire kernel's vectorised sine and cosine, src/tire/mf_vmath.h)
 static void steer_trig(const dt_model* d, dt_eval* e) {
-    for (int i = 0; i < d->n; i++) {
-        e->cd0[i] = cos(e->delta[i]);
-        e->sd0[i] = sin(e->delta[i]);
-    }
+    ch_vm_sincos(d->n, e->delta, e->sd0, e->cd0);
 }
 
 // velocities of the contacts in each wheel's heading, with the compliance steer ds per axle
-// (cos and sin of delta_0 + ds by the angle sum: one sincos per axle)
+// (cos and sin of delta_0 + ds by the angle sum: the axles' sines and cosines in one call)
 static void heading_velocities(const dt_model* d, const double* ds, dt_eval* e, double* delta) {
+    double sds[CH_MAX_AXLES], cds[CH_MAX_AXLES];
+    int any = 0;
+    for (int k = 0; k < d->n_axles; k++) any |= ds[k] != 0;
+    if (any) ch_vm_sincos(d->n_axles, ds, sds, cds);
     for (int k = 0; k < d->n_axles; k++) {
-        double cs = ds[k] == 0 ? 1.0 : cos(ds[k]), ss = ds[k] == 0 ? 0.0 : sin(ds[k]);
+        double cs = ds[k] == 0 ? 1.0 : cds[k], ss = ds[k] == 0 ? 0.0 : sds[k];
         for (int i = 2 * k; i < 2 * k + 2; i++) {
             double c = e->cd0[i] * cs - e->sd0[i] * ss, s = e->sd0[i] * cs + e->cd0[i] * ss;
             delta[i] = e->delta[i] + ds[k];
@@ -66,11 +144,13 @@ static void heading_velocities(const dt_model* d, const double* ds, dt_eval* e, 
 }
 
 static void kinematic_slips(const dt_model* d, const double* y, dt_eval* e) {
+    double tan_a[DT_W];
     for (int i = 0; i < d->n; i++) {
         double den = fmax(fabs(e->vx[i]), V_LOW);
-        e->alpha[i] = atan(e->vy[i] / den);
+        tan_a[i] = e->vy[i] / den;
         e->kappa[i] = d->spins ? (e->omega[i] * d->re[i] - e->vx[i]) / den : 0.0;
     }
+    ch_vm_atan(d->n, tan_a, e->alpha); // one vectorised call (src/tire/mf_vmath.h)
     (void)y;
 }
 
@@ -160,10 +240,8 @@ void dt_tires_solve(const dt_model* d, const double* y, const ch_sim_controls* u
     for (int k = 0; k < d->n_axles; k++) compliant |= d->compl_steer[k] != 0 || d->steer_compl[k] != 0;
     if (d->lag) {
         // the lagged slips are states: forces first, then the compliance steer they cause
-        for (int i = 0; i < d->n; i++) {
-            e->alpha[i] = atan(y[d->ial + i]); // the state is the lagged tan(alpha)
-            e->kappa[i] = y[d->ika + i];
-        }
+        ch_vm_atan(d->n, y + d->ial, e->alpha); // the state is the lagged tan(alpha)
+        for (int i = 0; i < d->n; i++) e->kappa[i] = y[d->ika + i];
         heading_velocities(d, ds, e, delta); // the tire's V_x, without the compliance steer
         dt_tire_forces(d, e);
         compliance(d, e, ds);

@@ -15,10 +15,12 @@
 //
 // Accuracy against glibc (tests/unit/test_tire_math.c checks it over each whole domain):
 //   mf_atan, mf_atan_q (n/d)  every double                            relative 3e-14
+//   mf_atan_precise           every double                            2 ulp
 //   mf_sin_b, mf_cos_b        |x| <= MF_BOUNDED_MAX = 5                 absolute 6e-15
 //   mf_sincos_small, _small   |x| <= MF_SINCOS_MAX = pi/2               relative 9e-16 (both)
 //   mf_sin, mf_cos            |x| <= MF_TRIG_MAX                        relative 9e-16, abs 2e-19
 //   mf_tan, mf_tan_nd         |x| <= MF_TRIG_MAX                        relative 5e-16
+//   mf_sincos_precise_fast    |x| <= MF_TRIG_MAX                        2 ulp, abs 2.2e-19
 //   mf_exp                    |x| <= MF_EXP_MAX                         relative 3e-16
 //   mf_log                    DBL_MIN <= x <= DBL_MAX                   relative 3e-16 (abs near 1)
 //   mf_pow                    x normal, |y ln x| <= MF_EXP_MAX          relative (1 + |y ln x|)
@@ -147,6 +149,36 @@ MF_INLINE double mf_atan(double y) {
     return mf_atan_q(y, 1.0);
 }
 
+// atan y for every double to a few ulp (tests/unit/test_tire_vmath.c: within 4 ulp of glibc),
+// for the simulation's slip angles (src/tire/mf_vmath.h; not used by the kernel, whose
+// arctangents feed shape factors; measured 2 ulp): mf_atan_q's reduction with d = 1, a longer polynomial
+// (atan x = x + x z P(z), P of degree 10, a Chebyshev fit of 5e-18 relative on
+// |x| <= tan(pi/8)) and the offsets pi/4, pi/2 in two parts
+MF_INLINE double mf_atan_precise(double y) {
+    double a = fabs(y);
+    const double lo = 0.41421356237309503, hi = 2.414213562373095;
+    double num = mf_sel_gt(a, lo, a - 1.0, a);
+    double den = mf_sel_gt(a, lo, a + 1.0, 1.0);
+    double off = mf_sel_gt(a, lo, 0.7853981633974483, 0.0);
+    double off_lo = mf_sel_gt(a, lo, 3.061616997868383e-17, 0.0);
+    num = mf_sel_gt(a, hi, -1.0, num);
+    den = mf_sel_gt(a, hi, a, den);
+    off = mf_sel_gt(a, hi, 1.5707963267948966, off);
+    off_lo = mf_sel_gt(a, hi, 6.123233995736766e-17, off_lo);
+    double x = num / den;
+    double z = x * x, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+    double p01 = MF_FMA(0.1999999999999552, z, -0.3333333333333333);
+    double p23 = MF_FMA(0.11111111015255669, z, -0.14285714284666534);
+    double p45 = MF_FMA(0.07692183190171728, z, -0.09090904578095735);
+    double p67 = MF_FMA(0.05858148832731273, z, -0.06664511438164644);
+    double p89 = MF_FMA(0.039231646190551486, z, -0.05085449318930035);
+    double p8a = MF_FMA(z2, -0.019176872294336067, p89);
+    double p07 = MF_FMA(z4, MF_FMA(z2, p67, p45), MF_FMA(z2, p23, p01));
+    double p = MF_FMA(z8, p8a, p07);
+    double r = off + MF_FMA(x * z, p, x + off_lo);
+    return copysign(r, y);
+}
+
 //---------------------------------- sin, cos -----------------------------------------------------
 
 // pi in three parts: the first two have 32 significant bits, so k * part is exact for
@@ -233,10 +265,10 @@ MF_INLINE double mf_cos_fast(double x) {
     return -mf_flip_odd(mf_sin_reduced(r), kd);
 }
 
-// tan x = *n / *d with |n|, |d| <= 1 (the division left to the caller): r = x - k pi/2 with
-// |r| <= pi/4, sin r and cos r by their own short polynomials (S, C of degree 5, fit errors
-// 2e-17 and 1e-18), tan x = sin r / cos r, or -cos r / sin r for odd k
-MF_INLINE void mf_tan_nd_fast(double x, double* n, double* d) {
+// r = x - k pi/2 with |r| <= pi/4 (k = round(2 x / pi), returned as kd = k + 1.5 * 2^52, whose
+// low bits are k's), sin r and cos r by their own short polynomials (S, C of degree 5, fit
+// errors 2e-17 and 1e-18)
+MF_INLINE double mf_quarter_sincos(double x, double* sr, double* cr) {
     double kd = x * 0.6366197723675814 + MF_ROUND_MAGIC;
     double k = kd - MF_ROUND_MAGIC;
     double r = ((x - k * (0.5 * MF_PI_1)) - k * (0.5 * MF_PI_2)) - k * (0.5 * MF_PI_3);
@@ -247,12 +279,36 @@ MF_INLINE void mf_tan_nd_fast(double x, double* n, double* d) {
     double c = (MF_FMA(-0.0013888888888887398, z, 0.041666666666666664)) +
                z2 * (MF_FMA(-2.7557317271729793e-07, z, 2.480158729876569e-05)) +
                z4 * (MF_FMA(-1.1382632425521717e-11, z, 2.08761462684032e-09));
-    double sr = MF_FMA(r * z, s, r);
-    double cr = MF_FMA(z2, c, 1.0 - 0.5 * z);
+    *sr = MF_FMA(r * z, s, r);
+    *cr = MF_FMA(z2, c, 1.0 - 0.5 * z);
+    return kd;
+}
+
+// tan x = *n / *d with |n|, |d| <= 1 (the division left to the caller): tan x = sin r / cos r,
+// or -cos r / sin r for odd k (mf_quarter_sincos)
+MF_INLINE void mf_tan_nd_fast(double x, double* n, double* d) {
+    double sr, cr;
+    double kd = mf_quarter_sincos(x, &sr, &cr);
     double odd = mf_flip_odd(1.0, kd); // -1 for odd k: tan x = -cr / sr
     *n = mf_sel_gt(0.0, odd, -cr, sr);
     *d = mf_sel_gt(0.0, odd, sr, cr);
 }
+
+// sin x and cos x together to about an ulp for |x| <= MF_TRIG_MAX, for the simulation's angles
+// (src/tire/mf_vmath.h; the kernel keeps mf_sin, mf_cos): sin r and cos r of
+// mf_quarter_sincos, then the quadrant k mod 4 (the low bits of kd) swaps them and sets their
+// signs with integer operations (no select on a comparison)
+MF_INLINE void mf_sincos_precise_fast(double x, double* s, double* c) {
+    double sr, cr;
+    double kd = mf_quarter_sincos(x, &sr, &cr);
+    uint64_t bs = mf_bits(sr), bc = mf_bits(cr);
+    uint64_t q = mf_bits(kd);      // k mod 4 in its low bits
+    uint64_t swap = 0u - (q & 1u); // odd k: sin x = +-cos r, cos x = +-sin r
+    uint64_t s0 = (bc & swap) | (bs & ~swap), c0 = (bs & swap) | (bc & ~swap);
+    *s = mf_from_bits(s0 ^ ((q >> 1) << 63));              // k = 2, 3 (mod 4): negative
+    *c = mf_from_bits(c0 ^ (((q ^ (q >> 1)) & 1u) << 63)); // k = 1, 2 (mod 4): negative
+}
+
 // tan x as that quotient: one division
 MF_INLINE double mf_tan_fast(double x) {
     double n, d;
