@@ -76,6 +76,41 @@ static int cmp(const void* a, const void* b) {
     return (x > y) - (x < y);
 }
 
+// What a lock-step runner of 64 vehicles would save in the tires: the four tires of each of
+// 64 vehicles as 64 calls of 4 points (the kernel's fixed-width form, as each vehicle's own
+// right-hand side makes them) against one call of 256 points (the loops over n); ns per
+// vehicle, the best of many trials
+static void lock_step_tires(const ch_tire* t) {
+    enum { V = 64, P = 4 * V, TRIALS = 301 };
+    double fz[P], ka[P], al[P], ga[P], vx[P], fx[P], fy[P], mz[P], sink = 0;
+    for (int i = 0; i < P; i++) {
+        double q = (double)((i * 37) % P) / P; // spread over the range a run visits
+        fz[i] = 2500 + 3000 * q, ka[i] = 0.04 * (q - 0.5), al[i] = 0.1 * (0.5 - q);
+        ga[i] = 0.01 * (q - 0.5), vx[i] = 20 + 10 * q;
+    }
+    double best4 = INFINITY, best256 = INFINITY;
+    for (int trial = 0; trial < TRIALS; trial++) {
+        double t0 = bench_cpu_now();
+        for (int v = 0; v < V; v++) {
+            int o = 4 * v;
+            ch_tire_batch_in in = {fz + o, ka + o, al + o, ga + o, vx + o, NULL, 0};
+            ch_tire_batch_out out = {fx + o, fy + o, mz + o, NULL, NULL};
+            ch_tire_eval_batch(t, 4, &in, &out);
+        }
+        best4 = fmin(best4, bench_cpu_now() - t0);
+        sink += fy[7];
+        t0 = bench_cpu_now();
+        ch_tire_batch_in in = {fz, ka, al, ga, vx, NULL, 0};
+        ch_tire_batch_out out = {fx, fy, mz, NULL, NULL};
+        ch_tire_eval_batch(t, P, &in, &out);
+        best256 = fmin(best256, bench_cpu_now() - t0);
+        sink += fy[9];
+    }
+    printf("the tires of %d vehicles: %d calls of 4 points %.0f ns a vehicle, one call of %d "
+           "points %.0f ns a vehicle%s\n", V, V, best4 / V * 1e9, P, best256 / V * 1e9,
+           isfinite(sink) ? "" : " (non-finite)");
+}
+
 int main(int argc, char** argv) {
     ch_init();
     bench_one_core();
@@ -135,6 +170,8 @@ int main(int argc, char** argv) {
     qsort(t, RUNS, sizeof *t, cmp);
     printf("10 s at 1 ms, a sine steer (the steer new at every instant): %.2f ms (median %.2f)\n",
            t[0] * 1e3, t[RUNS / 2] * 1e3);
+
+    lock_step_tires(&mf);
 
     // a batch of 64 different vehicles, each built and run 10 s, on this core: the sum of
     // each vehicle's best of 3 (build and run)
