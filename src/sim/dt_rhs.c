@@ -44,10 +44,13 @@ void dt_evaluate(const ch_sim_model* m, const double* y, const ch_sim_controls* 
         grade += rp.grade, bank += rp.bank;
     }
     grade /= n, bank /= n;
-    // gravity along the road normal tilted by the mean grade and bank of the contacts
-    e->gE[0] = -d->g * sin(grade);
-    e->gE[1] = -d->g * sin(bank) * cos(grade);
-    e->gE[2] = -d->g * cos(bank) * cos(grade);
+    // gravity along the road normal tilted by the mean grade and bank of the contacts (a level
+    // road without the four sines: sin 0 = 0 and cos 0 = 1 exactly)
+    double sg = 0.0, cg = 1.0, sb = 0.0, cb = 1.0;
+    if (grade != 0.0 || bank != 0.0) sg = sin(grade), cg = cos(grade), sb = sin(bank), cb = cos(bank);
+    e->gE[0] = -d->g * sg;
+    e->gE[1] = -d->g * sb * cg;
+    e->gE[2] = -d->g * cb * cg;
     // 3-4. suspension and tire loads
     double ytw[CH_SIM_MAX_STATES]; // the rear part's stations seen from the body frame (29.4)
     dt_suspension(d, dt_twist_suspension_state(d, y, e, ytw), e);
