@@ -21,6 +21,14 @@ static int step_driver(void* user, const ch_sim_motion* mo, ch_sim_controls* u) 
     return 0;
 }
 
+// a 0.5 Hz sine of the steering wheel from 1 s: the steer changes at every instant, so that no
+// evaluation finds its Ackermann angles kept from the one before (dt_tires.c)
+static int sine_driver(void* user, const ch_sim_motion* mo, ch_sim_controls* u) {
+    (void)user;
+    u->steering_wheel_angle = mo->t < 1.0 ? 0.0 : 0.5 * sin(M_PI * (mo->t - 1.0));
+    return 0;
+}
+
 static ch_sim_model* build(const ch_vehicle* v) {
     ch_sim_model_opts o;
     ch_sim_model_opts_init(&o);
@@ -34,8 +42,9 @@ static ch_sim_model* build(const ch_vehicle* v) {
     return m;
 }
 
-// one 10 s run at 1 ms; returns its CPU time [s]
-static double run10(const ch_sim_model* m, int record_every, double* yaw) {
+// one 10 s run at 1 ms under the driver; returns its CPU time [s]
+static double run10_with(const ch_sim_model* m, int record_every, ch_sim_driver_fn driver,
+                         double* yaw) {
     ch_sim_controls u;
     ch_sim_controls_init(&u);
     u.gear = 4;
@@ -47,7 +56,7 @@ static double run10(const ch_sim_model* m, int record_every, double* yaw) {
     o.dt = 1e-3;
     o.duration = 10;
     o.record_every = record_every;
-    o.driver = step_driver;
+    o.driver = driver;
     ch_sim_result r;
     double t0 = bench_cpu_now();
     ch_status st = ch_sim_run(m, y, &u, &o, &r, NULL);
@@ -58,9 +67,48 @@ static double run10(const ch_sim_model* m, int record_every, double* yaw) {
     return t;
 }
 
+static double run10(const ch_sim_model* m, int record_every, double* yaw) {
+    return run10_with(m, record_every, step_driver, yaw);
+}
+
 static int cmp(const void* a, const void* b) {
     double x = *(const double*)a, y = *(const double*)b;
     return (x > y) - (x < y);
+}
+
+// What a lock-step runner of 64 vehicles would save in the tires: the four tires of each of
+// 64 vehicles as 64 calls of 4 points (the kernel's fixed-width form, as each vehicle's own
+// right-hand side makes them) against one call of 256 points (the loops over n); ns per
+// vehicle, the best of many trials
+static void lock_step_tires(const ch_tire* t) {
+    enum { V = 64, P = 4 * V, TRIALS = 301 };
+    double fz[P], ka[P], al[P], ga[P], vx[P], fx[P], fy[P], mz[P], sink = 0;
+    for (int i = 0; i < P; i++) {
+        double q = (double)((i * 37) % P) / P; // spread over the range a run visits
+        fz[i] = 2500 + 3000 * q, ka[i] = 0.04 * (q - 0.5), al[i] = 0.1 * (0.5 - q);
+        ga[i] = 0.01 * (q - 0.5), vx[i] = 20 + 10 * q;
+    }
+    double best4 = INFINITY, best256 = INFINITY;
+    for (int trial = 0; trial < TRIALS; trial++) {
+        double t0 = bench_cpu_now();
+        for (int v = 0; v < V; v++) {
+            int o = 4 * v;
+            ch_tire_batch_in in = {fz + o, ka + o, al + o, ga + o, vx + o, NULL, 0};
+            ch_tire_batch_out out = {fx + o, fy + o, mz + o, NULL, NULL};
+            ch_tire_eval_batch(t, 4, &in, &out);
+        }
+        best4 = fmin(best4, bench_cpu_now() - t0);
+        sink += fy[7];
+        t0 = bench_cpu_now();
+        ch_tire_batch_in in = {fz, ka, al, ga, vx, NULL, 0};
+        ch_tire_batch_out out = {fx, fy, mz, NULL, NULL};
+        ch_tire_eval_batch(t, P, &in, &out);
+        best256 = fmin(best256, bench_cpu_now() - t0);
+        sink += fy[9];
+    }
+    printf("the tires of %d vehicles: %d calls of 4 points %.0f ns a vehicle, one call of %d "
+           "points %.0f ns a vehicle%s\n", V, V, best4 / V * 1e9, P, best256 / V * 1e9,
+           isfinite(sink) ? "" : " (non-finite)");
 }
 
 int main(int argc, char** argv) {
@@ -118,6 +166,12 @@ int main(int argc, char** argv) {
     qsort(t, RUNS, sizeof *t, cmp);
     printf("10 s at 1 ms, recording every step: %.2f ms (median %.2f)\n", t[0] * 1e3,
            t[RUNS / 2] * 1e3);
+    for (int i = 0; i < RUNS; i++) t[i] = run10_with(m, 0, sine_driver, &yaw);
+    qsort(t, RUNS, sizeof *t, cmp);
+    printf("10 s at 1 ms, a sine steer (the steer new at every instant): %.2f ms (median %.2f)\n",
+           t[0] * 1e3, t[RUNS / 2] * 1e3);
+
+    lock_step_tires(&mf);
 
     // a batch of 64 different vehicles, each built and run 10 s, on this core: the sum of
     // each vehicle's best of 3 (build and run)
