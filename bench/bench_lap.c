@@ -3,27 +3,17 @@
 // Run: build/bench/bench_lap [VEHICLE]   (default: sports-car-a)
 // Targets (2-core CI machine): the envelope below 20 ms; the lap below 2 ms.
 #define _GNU_SOURCE
-#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "bench_clock.h"
 #include "chassis/chassis.h"
-
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static volatile double sink;
 
 int main(int argc, char** argv) {
     ch_init();
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(0, &set);
-    sched_setaffinity(0, sizeof set, &set); // one core; failure only makes timings noisier
+    bench_one_core();
     const char* name = argc > 1 ? argv[1] : "sports-car-a";
     ch_vehicle* v;
     ch_error e;
@@ -46,21 +36,21 @@ int main(int argc, char** argv) {
     for (int k = 0; k < 30; k++)
         speeds[k] = m.top_speed * (k + 1) / 30;
     int reps = 20;
-    double t0 = now();
+    double t0 = bench_now();
     for (int i = 0; i < reps; i++)
         if (ch_lap_envelope_compute(&m, speeds, 30, 0, 0, env, &e) != CH_OK) {
             fprintf(stderr, "bench_lap: %s\n", ch_error_format(&e, buf, sizeof buf));
             return 1;
         }
-    double envelope = (now() - t0) / reps;
+    double envelope = (bench_now() - t0) / reps;
     reps = 200;
-    t0 = now();
+    t0 = bench_now();
     for (int i = 0; i < reps; i++)
         if (ch_lap_qss(env, t, &p, &e) != CH_OK) {
             fprintf(stderr, "bench_lap: %s\n", ch_error_format(&e, buf, sizeof buf));
             return 1;
         }
-    double lap = (now() - t0) / reps;
+    double lap = (bench_now() - t0) / reps;
     sink = p.time;
     printf("bench_lap %s: envelope at 30 speeds %.2f ms (target 20), quasi-steady lap of %s "
            "(%.0f m, %d points) %.3f ms (target 2), lap time %.3f s\n",
